@@ -1,0 +1,65 @@
+// Error type and precondition checks shared by every crewsim library.
+//
+// Style (after Drake's DRAKE_THROW_UNLESS and OpenSim's property validation):
+// a failed check throws crewsim::Error whose message names the object, the
+// field, the bound and the offending value, so a user can fix the input
+// without reading the code.
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace crewsim {
+
+/// The one exception type thrown by crewsim libraries for bad input or a
+/// failed solver. Mains catch it, print what() on one line and exit non-zero.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace util {
+
+/// Concatenates any streamable values into a string.
+template <typename... Args>
+std::string StrCat(const Args&... args) {
+  std::ostringstream os;
+  os.precision(10);
+  (os << ... << args);
+  return os.str();
+}
+
+/// Throws Error("<object>.<field> = <value>: must be finite").
+void RequireFinite(std::string_view object, std::string_view field, double value);
+
+/// Throws unless lo <= value <= hi (and value is finite). `unit` is appended
+/// to the numbers in the message, e.g. "kg".
+void RequireInRange(std::string_view object, std::string_view field, double value,
+                    double lo, double hi, std::string_view unit = "");
+
+/// Throws unless value > 0 (and finite).
+void RequirePositive(std::string_view object, std::string_view field, double value,
+                     std::string_view unit = "");
+
+/// Throws unless value >= 0 (and finite).
+void RequireNonNegative(std::string_view object, std::string_view field, double value,
+                        std::string_view unit = "");
+
+[[noreturn]] void ThrowCheckFailed(const char* condition, const char* file, int line,
+                                   const std::string& detail);
+
+}  // namespace util
+}  // namespace crewsim
+
+/// Throws crewsim::Error when `cond` is false. The remaining arguments are
+/// streamed into the message, e.g.
+///   CREWSIM_THROW_UNLESS(n > 0, "need at least one seat, got n = ", n);
+#define CREWSIM_THROW_UNLESS(cond, ...)                                            \
+  do {                                                                             \
+    if (!(cond)) {                                                                 \
+      ::crewsim::util::ThrowCheckFailed(#cond, __FILE__, __LINE__,                 \
+                                        ::crewsim::util::StrCat(__VA_ARGS__));     \
+    }                                                                              \
+  } while (false)

@@ -1,0 +1,26 @@
+# Tests beside each layer: tests/<layer>/test_*.cc, one executable per file.
+# A test helper header for tolerance comparisons lives in tests/support.
+add_library(crewsim_test_support INTERFACE)
+target_include_directories(crewsim_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(crewsim_test_support INTERFACE GTest::gtest GTest::gtest_main)
+
+function(crewsim_add_gtests layer)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cc)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${layer}_${name})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE ${ARG_LIBS} crewsim_test_support crewsim_warnings)
+    gtest_discover_tests(${target} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      PROPERTIES ENVIRONMENT "CREWSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endfunction()
+
+crewsim_add_gtests(physics LIBS crewsim::physics)
+crewsim_add_gtests(sim LIBS crewsim::sim)
+add_subdirectory(cli)
+if(CREWSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,52 @@
+// Test helpers: tolerance comparisons that print what differs.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace crewsim::test {
+
+/// Passes when every element of `actual` is within `tol` (absolute) of
+/// `expected`; otherwise reports the first failing element with both values.
+template <typename A, typename B>
+::testing::AssertionResult MatricesNear(const Eigen::MatrixBase<A>& actual,
+                                        const Eigen::MatrixBase<B>& expected, double tol) {
+  if (actual.rows() != expected.rows() || actual.cols() != expected.cols()) {
+    return ::testing::AssertionFailure()
+           << "size mismatch: " << actual.rows() << "x" << actual.cols() << " vs "
+           << expected.rows() << "x" << expected.cols();
+  }
+  for (Eigen::Index i = 0; i < actual.rows(); ++i) {
+    for (Eigen::Index j = 0; j < actual.cols(); ++j) {
+      const double a = actual(i, j), e = expected(i, j);
+      if (!(std::abs(a - e) <= tol)) {
+        return ::testing::AssertionFailure()
+               << "element (" << i << "," << j << "): actual " << a << " vs expected " << e
+               << ", |diff| = " << std::abs(a - e) << " > tol " << tol;
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+/// Relative comparison |a - e| <= rel * |e|, with a message naming both.
+inline ::testing::AssertionResult RelNear(double actual, double expected, double rel) {
+  if (std::abs(actual - expected) <= rel * std::abs(expected)) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "actual " << actual << " vs expected " << expected << ": relative error "
+         << std::abs(actual - expected) / std::abs(expected) << " > " << rel;
+}
+
+/// Path of a file in the source tree (CREWSIM_SOURCE_DIR is set by ctest).
+inline std::string SourcePath(const std::string& relative) {
+  const char* root = std::getenv("CREWSIM_SOURCE_DIR");
+  return std::string(root ? root : ".") + "/" + relative;
+}
+
+}  // namespace crewsim::test
