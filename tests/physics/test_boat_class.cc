@@ -1,0 +1,34 @@
+#include <gtest/gtest.h>
+
+#include "crewsim/physics/boat_class.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::physics {
+namespace {
+
+TEST(BoatClass, RoundTripsEveryName) {
+  for (auto name : {"1x", "2x", "4x", "2-", "4-", "4+", "8+"}) {
+    EXPECT_EQ(BoatClassName(ParseBoatClass(name)), name);
+  }
+}
+
+TEST(BoatClass, SeatsAndRig) {
+  EXPECT_EQ(SeatCount(BoatClass::k8plus), 8);
+  EXPECT_TRUE(IsCoxed(BoatClass::k8plus));
+  EXPECT_FALSE(IsSculling(BoatClass::k8plus));
+  EXPECT_TRUE(IsSculling(BoatClass::k4x));
+  EXPECT_EQ(SeatCount(BoatClass::k1x), 1);
+}
+
+TEST(BoatClass, RejectsUnknownNameWithTheAcceptedList) {
+  try {
+    ParseBoatClass("3x");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("3x"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("8+"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace crewsim::physics
