@@ -1,0 +1,42 @@
+// Mass properties and design loads of the hull, per boat class.
+#pragma once
+
+#include "crewsim/physics/boat_class.h"
+
+namespace crewsim::physics {
+
+/// Hull mass properties entering eq. (8): m_h p_H'' = ... and I_HZ psi'' = ...
+struct HullMassParams {
+  /// Hull mass m_h (shell, riggers, seats, fittings), kg. Default: World Rowing
+  /// minimum boat weight for the class (Rules of Racing, Bye-Law to Rule 39).
+  double m_h = 14.0;
+  /// Pitch inertia I_HZ of the hull about its CoG H, kg m^2. Default 66 kg m^2
+  /// for a 1x (Formaggia et al. 2009, REFERENCE.md [U]); other classes scaled
+  /// as m_h LOA^2 (slender-beam scaling).
+  double I_HZ = 66.0;
+
+  /// Throws crewsim::Error naming the field: m_h in [5, 300] kg, I_HZ in
+  /// [1, 20000] kg m^2.
+  void validate() const;
+};
+
+/// Mass properties for a racing class (see HullMassParams for sources).
+HullMassParams DefaultHullMass(BoatClass boat);
+
+/// Nominal length overall, m: 1x 8.28, 2x/2- 10.0, fours 12.9, 8+ 17.6
+/// (club spec sheet, lakebrantleyrowing.org, REFERENCE.md [U]).
+double NominalLengthOverall(BoatClass boat);
+
+/// Total floating masses (hull + rowers + coxswain) a class must carry, kg.
+struct ClassLoad {
+  double design = 0.0;    ///< typical crew + minimum hull: sizes the default paraboloid
+  double lightest = 0.0;  ///< 50 kg rowers (50 kg cox): lower end of the HGV fit range
+  double heaviest = 0.0;  ///< 110 kg rowers (70 kg cox): upper end of the HGV fit range
+};
+
+/// Design and extreme loads: typical rower 80 kg (1x), 85 kg (pairs, doubles),
+/// 88 kg (fours), 90 kg (8+); coxswain 55 kg (World Rowing minimum for men);
+/// hull at the World Rowing minimum weight.
+ClassLoad DefaultClassLoad(BoatClass boat);
+
+}  // namespace crewsim::physics

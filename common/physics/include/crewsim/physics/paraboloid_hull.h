@@ -1,0 +1,65 @@
+// The paraboloid hull of the SPRINT paper (section IV-A, after eq. 21, after [19]).
+#pragma once
+
+#include <array>
+
+#include "crewsim/physics/boat_class.h"
+#include "crewsim/physics/hull_surface.h"
+
+namespace crewsim::physics {
+
+/// Dimensions of an elliptic-paraboloid hull. With K the keel point (lowest
+/// point, midship), the hull bottom is
+///   y - y_K = T [ (2 (x - x_K) / L)^2 + (2 z / B)^2 ],   y - y_K <= D,
+/// so that at the design draught T the waterline is an ellipse of length L and
+/// beam B and the displacement is pi L B T / 8 (block coefficient pi/8).
+struct ParaboloidHullParams {
+  /// Design waterline length L, m (Lazauskas "realrow" tables, REFERENCE.md).
+  double L = 8.0;
+  /// Design waterline beam B, m (Lazauskas "realrow" tables).
+  double B = 0.27;
+  /// Design draught T, m: the level draught at the design load. Defaults are
+  /// set from the class design load, T = 8 m / (rho_w pi L B).
+  double T = 0.1110;
+  /// Depth from keel to gunwale D, m (must exceed T). Closes the triangulated
+  /// mesh; Compute treats the paraboloid as unbounded above it.
+  double D = 0.25;
+  /// Nominal length overall, m (REFERENCE.md club spec sheet [U]).
+  double loa = 8.28;
+  /// Keel point K relative to the hull CoG H, hull frame, m. Default: H at
+  /// midship, 0.55 D above the keel (shell + riggers + seat) [estimate].
+  Vector2 p_HK_H{0.0, -0.1375};
+
+  /// Throws crewsim::Error naming the field and bound: L in [2, 30] m,
+  /// B in [0.1, 1.5] m, T in [0.03, 0.5] m, D in (T, 1.5] m,
+  /// loa in [0.5 L, 2 L], p_HK_H.x in [-L/4, L/4], p_HK_H.y in [-D, 0].
+  void validate() const;
+};
+
+/// Paraboloid sized so that the class design load (hull_params.h) floats level
+/// at draught T with H above K; L and B from REFERENCE.md (Lazauskas tables
+/// for 1x, 2x/2- and 8+, interpolated for the fours).
+ParaboloidHullParams DefaultParaboloidHull(BoatClass boat, double rho_w = 998.2);
+
+/// Exact HGV variables of the paraboloid hull. A plane cuts a paraboloid in an
+/// ellipse, so V_imm, B, Gamma_w and l_wl are closed forms; Gamma_s is a
+/// Gauss-Legendre x trapezoid quadrature over the projected wetted ellipse
+/// (spectrally accurate, about 1e-10 relative).
+class ParaboloidHull final : public HullSurface {
+ public:
+  /// Validates the parameters (throws crewsim::Error).
+  explicit ParaboloidHull(const ParaboloidHullParams& params);
+
+  HullGeometry Compute(double y_H, double psi) const override;
+  double LengthOverall() const override { return params_.loa; }
+  const ParaboloidHullParams& params() const { return params_; }
+
+ private:
+  static constexpr int kNr = 24;      // Gauss-Legendre nodes in the radius
+  static constexpr int kNtheta = 96;  // trapezoid nodes in the angle (periodic)
+  ParaboloidHullParams params_;
+  double a2_, b2_;  // squared semi-axes of the unit-depth ellipse: L^2/(4T), B^2/(4T)
+  std::array<double, kNr> gl_x_{}, gl_w_{};  // Gauss-Legendre nodes/weights on [0, 1]
+};
+
+}  // namespace crewsim::physics

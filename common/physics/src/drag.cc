@@ -1,0 +1,48 @@
+#include "crewsim/physics/drag.h"
+
+#include <cmath>
+
+#include "crewsim/util/check.h"
+
+namespace crewsim::physics {
+
+void DragParams::validate() const {
+  constexpr const char* kObj = "DragParams";
+  util::RequireInRange(kObj, "rho_w", rho_w, 990.0, 1030.0, "kg/m^3");
+  util::RequireInRange(kObj, "mu_w", mu_w, 5e-4, 2e-3, "Pa s");
+  util::RequireInRange(kObj, "kappa_entry_deg", kappa_entry_deg, 0.0, 45.0, "deg");
+  util::RequireInRange(kObj, "kappa_finish_deg", kappa_finish_deg, 0.0, 45.0, "deg");
+  util::RequireInRange(kObj, "c_w", c_w, 0.0, 0.1);
+  util::RequireInRange(kObj, "c_air", c_air, 0.0, 0.1);
+}
+
+double SkinFrictionCoefficient(double Re) {
+  const double re = Re > kMinReynolds ? Re : kMinReynolds;  // NaN -> kMinReynolds
+  const double lg = std::log10(re) - 2.0;
+  return 0.075 / (lg * lg);  // (14)
+}
+
+DragBreakdown DragComponents(const DragParams& p, const HullGeometry& g, double v,
+                             double m_total) {
+  const double Re = std::abs(v) * g.l_wl * p.rho_w / p.mu_w;  // (14), nu = mu / rho
+  const double c_s = SkinFrictionCoefficient(Re);
+  const double c_f = 0.0097 * (p.kappa_finish_deg + p.kappa_entry_deg) * c_s;  // (16)
+  const double q = 0.5 * p.rho_w;
+  const double cbrt_m = std::cbrt(m_total > 0.0 ? m_total : 0.0);
+  DragBreakdown d;
+  d.skin = q * c_s * g.Gamma_s;          // (13)
+  d.form = q * c_f * g.Gamma_s;          // (15)
+  d.wave = q * p.c_w * g.Gamma_w;        // (17)
+  d.air = p.c_air * cbrt_m * cbrt_m;     // (18) with exponent 2/3
+  return d;
+}
+
+double DragCoefficientC(const DragParams& p, const HullGeometry& g, double v, double m_total) {
+  return DragComponents(p, g, v, m_total).total();  // (20)
+}
+
+double DragForceX(const DragParams& p, const HullGeometry& g, double v, double m_total) {
+  return -DragCoefficientC(p, g, v, m_total) * v * std::abs(v);  // (19)
+}
+
+}  // namespace crewsim::physics
