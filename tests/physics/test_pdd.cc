@@ -23,9 +23,10 @@ TEST(Pdd, TorqueClosedForms) {
   // (2) C_f = c_q w^2 + c_v w + c_c; (1) C_t = C_f + I wd
   EXPECT_DOUBLE_EQ(ResistingTorque(p, w), p.c_q * w * w + p.c_v * w + p.c_c);
   EXPECT_DOUBLE_EQ(DrivingTorque(p, w, wd), ResistingTorque(p, w) + p.I_pdd * wd);
-  // At the default (DF 120, steady 130 rad/s) the hand force is about 200 N,
-  // the order of a sculling drive: (7) 64 x 2.03 / 0.88.
+  // At the default (DF 120, steady 130 rad/s) the hand force is 148 N, the
+  // order of a sculling drive: (7) 64 x 2.028 / 0.88.
   const double F = HandForceFromTorque(PddParams{}, DrivingTorque(PddParams{}, 130.0, 0.0));
+  EXPECT_NEAR(F, 64.0 * 120e-6 * 130.0 * 130.0 / 0.88, 1e-9);
   EXPECT_GT(F, 100.0);
   EXPECT_LT(F, 300.0);
 }
