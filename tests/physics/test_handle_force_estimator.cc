@@ -6,6 +6,7 @@
 #include <new>
 #include <vector>
 
+#include "crewsim/physics/frames.h"
 #include "crewsim/physics/handle_force_estimator.h"
 #include "crewsim/util/check.h"
 
@@ -23,8 +24,6 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace crewsim::physics {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A stroke: F = F_max sin^2(pi t / T_d) during the drive, 0 in the recovery.
 struct Stroke {
