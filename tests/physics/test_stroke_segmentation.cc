@@ -1,12 +1,33 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <random>
 #include <vector>
 
 #include "crewsim/physics/stroke_segmentation.h"
 #include "crewsim/util/check.h"
+
+// GCC 12 flags the malloc/free pair below as mismatched once it inlines the
+// replaced operators into std::allocator; the pair is the standard way to
+// replace them, so the warning is a false positive in this file.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+// Counts heap allocations, to check that StreamingStrokeDetector::Push never allocates.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace crewsim::physics {
 namespace {
@@ -178,6 +199,28 @@ TEST(StrokeSegmentation, PausesLongerThanTheMaximumPeriodAreDropped) {
   for (std::size_t k = 0; k < phi.size(); ++k) n += det.Push(static_cast<double>(k) / 50.0, phi[k]).has_value();
   EXPECT_EQ(n, 0u);
   EXPECT_GT(det.long_strokes_dropped(), 0u);
+}
+
+TEST(StrokeSegmentation, StreamingPushNeverAllocatesAndARaceIsFast) {
+  // A 2000 m race: about 6.5 min at 36 spm, sampled at 1 kHz.
+  StrokeShape s;
+  s.period = 60.0 / 36;
+  s.drive = 0.45;
+  const double rate = 1000;
+  const auto phi = Sample(s, rate, 400.0, 0.002);
+  StreamingStrokeDetector det({}, rate);
+  std::size_t n = 0;
+  const long before = g_allocations.load();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < phi.size(); ++k) {
+    n += det.Push(static_cast<double>(k) / rate, phi[k]).has_value();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  std::printf("%zu samples, %zu strokes in %.3f s\n", phi.size(), n, seconds);
+  EXPECT_EQ(n, 239u);  // 240 catches; the last stroke waits for its next finish
+  EXPECT_LT(seconds, 5.0);  // measured ~0.1 s; generous for a shared machine
 }
 
 TEST(StrokeSegmentation, RejectsBadInput) {
