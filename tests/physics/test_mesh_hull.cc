@@ -8,6 +8,7 @@
 #include <functional>
 #include <unistd.h>
 
+#include "crewsim/physics/hgv_fit.h"
 #include "crewsim/physics/mesh_hull.h"
 #include "crewsim/physics/paraboloid_hull.h"
 #include "crewsim/util/check.h"
@@ -93,6 +94,25 @@ TEST(MeshHull, ParaboloidMeshAgreesWithExactToMeshResolution) {
       EXPECT_TRUE(RelNear(m.l_wl, e.l_wl, 2e-3));
       EXPECT_NEAR(m.p_HB_H.x(), e.p_HB_H.x(), 2e-3);
       EXPECT_NEAR(m.p_HB_H.y(), e.p_HB_H.y(), 2e-4);
+    }
+  }
+}
+
+TEST(MeshHull, HgvFitOfTheMeshMatchesTheFitOfTheExactHull) {
+  // The online model does not care where chi comes from (SPRINT section IV-A):
+  // a fit of the triangulated paraboloid agrees with a fit of the exact one.
+  const ParaboloidHullParams p = DefaultParaboloidHull(BoatClass::k1x);
+  const ParaboloidHull exact(p);
+  const MeshHull mesh(TriangulateParaboloid(p, 60, 240), "paraboloid");
+  const HgvFit::Grid grid = HgvFit::DefaultGrid(exact, BoatClass::k1x);
+  const HgvFit f_exact = HgvFit::Fit(exact, grid), f_mesh = HgvFit::Fit(mesh, grid);
+  EXPECT_LT(f_mesh.max_rel_residual(), 1e-2);
+  for (double y : {grid.y_min + 0.011, 0.5 * (grid.y_min + grid.y_max), grid.y_max - 0.013}) {
+    for (double psi : {-0.013, 0.004}) {
+      const HullGeometry e = f_exact.Evaluate(y, psi), m = f_mesh.Evaluate(y, psi);
+      EXPECT_TRUE(RelNear(m.V_imm, e.V_imm, 3e-3));
+      EXPECT_TRUE(RelNear(m.Gamma_s, e.Gamma_s, 3e-3));
+      EXPECT_NEAR(m.p_HB_H.x(), e.p_HB_H.x(), 3e-3);
     }
   }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 
+#include "crewsim/physics/hgv_fit.h"
 #include "crewsim/physics/hull_params.h"
 #include "crewsim/physics/paraboloid_hull.h"
 #include "crewsim/util/check.h"
@@ -102,6 +103,15 @@ TEST(ParaboloidHull, DefaultsFloatTheDesignLoadAtDraughtT) {
     EXPECT_TRUE(RelNear(kRho * g.V_imm, DefaultClassLoad(b).design, 1e-12)) << BoatClassName(b);
     EXPECT_TRUE(RelNear(g.l_wl, p.L, 1e-12));
     EXPECT_LT(p.T, p.D);
+    // The default HGV grid never puts the water over the gunwale.
+    const ParaboloidHull hull(p);
+    const HgvFit::Grid grid = HgvFit::DefaultGrid(hull, b);
+    for (double y : {grid.y_min, grid.y_max}) {
+      for (double psi : {grid.psi_min, 0.0, grid.psi_max}) {
+        EXPECT_TRUE(hull.BelowGunwale(y, psi)) << BoatClassName(b) << " y " << y << " psi " << psi;
+      }
+    }
+    EXPECT_FALSE(hull.BelowGunwale(-p.D, 0.0));  // sunk
   }
   // 1x: draught inside Lazauskas's range 0.101-0.124 m; wetted surface near
   // Roosendaal's 2.25 m^2 with an 80 kg sculler; 4x near 6 m^2.

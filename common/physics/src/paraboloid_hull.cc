@@ -69,9 +69,9 @@ ParaboloidHullParams DefaultParaboloidHull(BoatClass boat, double rho_w) {
   // Level displacement at draught T is pi L B T / 8: size T for the design load.
   const double m_design = DefaultClassLoad(boat).design;
   p.T = 8.0 * m_design / (rho_w * kPi * p.L * p.B);
-  p.D = p.T + 0.14;
+  p.D = 2.5 * p.T;
   p.loa = NominalLengthOverall(boat);
-  p.p_HK_H = Vector2(0.0, -0.55 * p.D);
+  p.p_HK_H = Vector2(0.0, -1.35 * p.T);
   return p;
 }
 
@@ -85,6 +85,15 @@ ParaboloidHull::ParaboloidHull(const ParaboloidHullParams& params) : params_(par
     gl_x_[i] = 0.5 * (x[i] + 1.0);
     gl_w_[i] = 0.5 * w[i];
   }
+}
+
+bool ParaboloidHull::BelowGunwale(double y_H, double psi) const {
+  const double c = std::cos(psi), s = std::sin(psi);
+  const double m = -s / c, q_local = -y_H / c + m * params_.p_HK_H.x() - params_.p_HK_H.y();
+  const double X0 = 0.5 * m * a2_, d = q_local + 0.25 * m * m * a2_;
+  if (!(d > 0.0)) return true;
+  // Highest waterline point: the end of the ellipse's major axis on the deep side.
+  return m * X0 + q_local + std::abs(m) * std::sqrt(a2_ * d) <= params_.D;
 }
 
 HullGeometry ParaboloidHull::Compute(double y_H, double psi) const {

@@ -22,13 +22,17 @@ struct ParaboloidHullParams {
   /// set from the class design load, T = 8 m / (rho_w pi L B).
   double T = 0.1110;
   /// Depth from keel to gunwale D, m (must exceed T). Closes the triangulated
-  /// mesh; Compute treats the paraboloid as unbounded above it.
-  double D = 0.25;
+  /// mesh; Compute treats the paraboloid as unbounded above it (see
+  /// ParaboloidHull::BelowGunwale). Default 2.5 T: deep enough that the water
+  /// never reaches it on the default HGV grid (the paraboloid's ends are much
+  /// finer than a real shell's, so it needs more depth than the real ~0.2 m).
+  double D = 0.2775;
   /// Nominal length overall, m (REFERENCE.md club spec sheet [U]).
   double loa = 8.28;
   /// Keel point K relative to the hull CoG H, hull frame, m. Default: H at
-  /// midship, 0.55 D above the keel (shell + riggers + seat) [estimate].
-  Vector2 p_HK_H{0.0, -0.1375};
+  /// midship, 1.35 T above the keel (0.15 m for a 1x: shell, riggers and
+  /// fittings above the waterline) [estimate].
+  Vector2 p_HK_H{0.0, -0.14985};
 
   /// Throws crewsim::Error naming the field and bound: L in [2, 30] m,
   /// B in [0.1, 1.5] m, T in [0.03, 0.5] m, D in (T, 1.5] m,
@@ -51,7 +55,11 @@ class ParaboloidHull final : public HullSurface {
   explicit ParaboloidHull(const ParaboloidHullParams& params);
 
   HullGeometry Compute(double y_H, double psi) const override;
+  /// The nominal params().loa (the paraboloid itself has no ends).
   double LengthOverall() const override { return params_.loa; }
+  /// True when the whole waterline lies below the gunwale (Y <= D above the
+  /// keel), i.e. the state is one the mesh of TriangulateParaboloid reproduces.
+  bool BelowGunwale(double y_H, double psi) const;
   const ParaboloidHullParams& params() const { return params_; }
 
  private:
