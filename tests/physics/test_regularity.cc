@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -50,10 +51,13 @@ TEST(Regularity, ZeroForAnExactlyPeriodicSignal) {
       const auto r = ComputeRegularity(SignalView(y, rate), PeriodicStrokes(t_first, T, 12));
       EXPECT_EQ(r.n_strokes, 12u);
       EXPECT_EQ(r.n_excluded, 0u);
-      // Residual is 4-point interpolation error: measured ~2e-4 at 25 Hz, 1e-9 at 1 kHz.
-      const double tol = rate < 30 ? 3e-3 : rate < 60 ? 3e-4 : rate < 200 ? 3e-5 : 1e-8;
+      std::printf("periodic, %6.0f Hz, first catch %.3f s: lambda = %.3g\n", rate, t_first,
+                  r.lambda);
+      // The residual is the 4-point interpolation error, O(h^4): measured
+      // 3.6e-6 at 25 Hz, 2.3e-7 at 50 Hz, 1.4e-8 at 100 Hz, 1.4e-12 at 1 kHz.
+      const double tol = rate < 30 ? 4e-5 : rate < 60 ? 3e-6 : rate < 200 ? 2e-7 : 2e-11;
       EXPECT_LT(r.lambda, tol) << "rate " << rate;
-      EXPECT_NEAR(r.mean[25], Profile(r.u[25]), 20 * tol);
+      EXPECT_NEAR(r.mean[25], Profile(r.u[25]), 1e-4);
     }
   }
 }
@@ -87,6 +91,7 @@ TEST(Regularity, GrowsMonotonicallyWithStrokeToStrokeVariability) {
     const auto y = Synth(100, 0.3, 2.2, 15, gain);
     const double lambda =
         ComputeRegularity(SignalView(y, 100), PeriodicStrokes(0.3, 2.2, 15)).lambda;
+    std::printf("spread %.2f: lambda = %.4g\n", spread, lambda);
     EXPECT_GT(lambda, previous) << "spread " << spread;
     previous = lambda;
   }
@@ -116,11 +121,28 @@ TEST(Regularity, RawSampleBinningFollowsThePaperAndSeesWithinBinSpread) {
   RegularityParams p;
   p.method = BinningMethod::kRawSamples;
   const auto r = ComputeRegularity(SignalView(y, rate), PeriodicStrokes(0.11, T, 15), p);
+  std::printf("periodic, raw-sample binning: lambda = %.3g\n", r.lambda);
   std::size_t total = 0;
   for (auto c : r.count) total += c;
   EXPECT_NEAR(double(total), 15 * T * rate, 15.0);  // every sample of every stroke, once
   EXPECT_GT(r.lambda, 1e-4);  // a periodic signal still has within-bin spread
   EXPECT_LT(r.lambda, 2e-2);
+}
+
+TEST(Regularity, NearZeroWithStrokesFoundBySegmentation) {
+  // Oar angle and a speed profile sharing one exact period; strokes detected
+  // from the angle (timing error ~0.05 ms at 100 Hz) leave lambda tiny.
+  const double rate = 100, T = 2.0371, t_first = 0.43;
+  std::vector<double> phi(static_cast<std::size_t>(15 * T * rate));
+  for (std::size_t k = 0; k < phi.size(); ++k) {
+    phi[k] = -0.2 - 0.7 * std::cos(2 * kPi * (static_cast<double>(k) / rate - t_first) / T);
+  }
+  const auto strokes = SegmentStrokes(SignalView(phi, rate));
+  ASSERT_GE(strokes.size(), 12u);
+  const auto y = Synth(rate, t_first, T, 15, std::vector<double>(15, 1.0));
+  const auto r = ComputeRegularity(SignalView(y, rate), strokes);
+  std::printf("periodic, strokes from segmentation: lambda = %.3g\n", r.lambda);
+  EXPECT_LT(r.lambda, 5e-4);  // measured 4.3e-5
 }
 
 TEST(Regularity, RejectsBadInput) {
