@@ -189,7 +189,8 @@ TEST(RowerModel, NewtonAndMomentBalanceForTheWholeRower) {
     const Vector2 K = b.p_HKnee_H;
     const Vector2 a_ca =
         RotateZ(-s.hull.psi, PointAccelerationW(s.hull, ca.p_HG_H, ca.v_HG_H, ca.a_HG_H));
-    const double lhs = Cross2(ca.p_HG_H - K, ca.m * a_ca) + ca.I * (s.hull.psi_ddot + ca.gamma_r_ddot);
+    const double lhs =
+        Cross2(ca.p_HG_H - K, ca.m * a_ca) + ca.I * (s.hull.psi_ddot + ca.gamma_r_ddot);
     const double rhs = L.M_k + Cross2(kF - K, L.P_H) + Cross2(ca.p_HG_H - K, ca.m * g_H);
     EXPECT_NEAR(lhs, rhs, 1e-11);
   }
@@ -266,7 +267,11 @@ TEST(RowerModel, ComputeRowerBodiesIsFast) {
   const double ns =
       std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n;
   std::printf("ComputeRowerBodies: %.0f ns per call (sink %g)\n", ns, sink);
-  EXPECT_LT(ns, 5000.0);  // a loose bound: the target is a few hundred ns
+#ifdef NDEBUG
+  EXPECT_LT(ns, 5000.0);  // a loose bound for shared CI machines: the target is a few hundred ns
+#else
+  GTEST_SKIP() << "timing is only checked in optimised builds (" << ns << " ns here)";
+#endif
 }
 
 }  // namespace

@@ -85,7 +85,8 @@ void ComputeRowerBodies(const RowerSegments& seg, const Vector2& p_HF_H, const R
   const Vector2 c1 = lc * nc, c2 = lt * mt;
   double gc_d = 0.0, gt_d = 0.0;
   Solve2(c1, c2, D_d - lc_d * uc, &gc_d, &gt_d);
-  // Accelerations: D'' = lc'' uc + 2 lc' gc' nc + lc (gc'' nc - gc'^2 uc) + lt (gt'' mt - gt'^2 ut).
+  // Accelerations:
+  //   D'' = lc'' uc + 2 lc' gc' nc + lc (gc'' nc - gc'^2 uc) + lt (gt'' mt - gt'^2 ut).
   double gc_dd = 0.0, gt_dd = 0.0;
   Solve2(c1, c2,
          D_dd - lc_dd * uc - 2.0 * lc_d * gc_d * nc + lc * gc_d * gc_d * uc + lt * gt_d * gt_d * ut,

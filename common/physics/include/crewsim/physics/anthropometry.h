@@ -26,7 +26,7 @@ struct RowerSegments {
   double body_height = 1.85;  ///< stature, m (input)
   double body_mass = 85.0;    ///< total mass, kg (input); the four masses below sum to it
 
-  double m_trunk = 41.7435;   ///< head + trunk above the LPT + both arms (at the shoulder), kg (de Leva 1996)
+  double m_trunk = 41.7435;   ///< head + trunk above LPT + both arms (at the shoulder), kg, de Leva
   double m_pelvis = 9.4945;   ///< lower trunk LPT, kg (de Leva 1996)
   double m_thigh = 24.072;    ///< both thighs, kg (de Leva 1996)
   double m_calf = 9.69;       ///< both shanks + both feet, kg (de Leva 1996)
@@ -36,14 +36,14 @@ struct RowerSegments {
   double l_calf = 0.461172;   ///< knee to the stretcher point F at the reference seat position, m
                               ///< (de Leva shank 434.0 mm x H / 1.741 m)
 
-  double c_trunk = 0.770290;  ///< trunk CoG distance from the hip / l_trunk (composite, de Leva 1996)
+  double c_trunk = 0.770290;  ///< trunk CoG distance from the hip / l_trunk (composite, de Leva)
   double c_thigh = 0.4095;    ///< thigh CoG distance from the hip / l_thigh (de Leva 1996)
-  double c_calf = 0.579078;   ///< calf CoG distance from the knee / l_calf (composite, de Leva 1996)
+  double c_calf = 0.579078;   ///< calf CoG distance from the knee / l_calf (composite, de Leva)
 
-  double I_trunk = 1.253996;   ///< trunk about its CoG, kg m^2 (composite, de Leva 1996)
-  double I_pelvis = 0.0860770;///< pelvis (LPT) about its CoG, kg m^2 (de Leva 1996)
+  double I_trunk = 1.253996;  ///< trunk about its CoG, kg m^2 (composite, de Leva 1996)
+  double I_pelvis = 0.086077; ///< pelvis (LPT) about its CoG, kg m^2 (de Leva 1996)
   double I_thigh = 0.524429;  ///< both thighs about their CoG, kg m^2 (de Leva 1996)
-  double I_calf = 0.217326;   ///< both calves + feet about their CoG, kg m^2 (composite, de Leva 1996)
+  double I_calf = 0.217326;   ///< both calves + feet about their CoG, kg m^2 (composite, de Leva)
 
   /// Shoulder height above S used when the shoulders are not measured, m
   /// (paper: "set by the user"); default l_trunk (upright trunk).

@@ -31,11 +31,11 @@ enum class OarSide { kPort, kStarboard };
 /// Geometry of one oar. Defaults: a scull (rowingphysics rigging defaults,
 /// /work/shared/REFERENCE.md: inboard 0.88 m, overall 2.88 m, blade 0.082 m^2).
 struct OarGeometry {
-  double l_i = 0.88;             ///< inboard: handle grip centre to oarlock pin, m (rowingphysics)
-  double l_o = 2.0;              ///< outboard: pin to blade tip, m (overall 2.88 m, rowingphysics)
-  double blade_length = 0.47;    ///< blade length along the shaft, m ([U] typical hatchet scull blade)
-  double blade_height_h_b = 0.24;///< blade height h_b (Fig. 5, eq. 4), m ([U] typical hatchet scull blade width)
-  double blade_area = 0.082;     ///< blade area, m^2 (rowingphysics)
+  double l_i = 0.88;  ///< inboard: handle grip centre to oarlock pin, m (rowingphysics)
+  double l_o = 2.0;  ///< outboard: pin to blade tip, m (overall 2.88 m, rowingphysics)
+  double blade_length = 0.47;  ///< blade length along the shaft, m ([U] typical scull blade)
+  double blade_height_h_b = 0.24;  ///< blade height h_b (Fig. 5, eq. 4), m ([U] typical scull)
+  double blade_area = 0.082;  ///< blade area, m^2 (rowingphysics)
 
   /// Pin to blade centre of pressure, m: l_b = l_o - blade_length / 2 (the
   /// paper's Bl, taken at the middle of the blade).
@@ -84,7 +84,7 @@ Vector3 HandForceDirection(double phi, OarSide side);
 struct OarForces {
   Vector3 F_H{0.0, 0.0, 0.0};    ///< (27) force of the rower's hand ON the oar at Ha
   Vector3 F_b_H{0.0, 0.0, 0.0};  ///< force of the water ON the blade at Bl
-  Vector3 T_H{0.0, 0.0, 0.0};    ///< force of the oarlock pin ON the oar (the oar pushes the hull with -T_H)
+  Vector3 T_H{0.0, 0.0, 0.0};  ///< force of the pin ON the oar (the oar pushes the hull with -T_H)
 };
 
 /// (26) static balance of the oar for a handle force of magnitude F (N; F > 0

@@ -50,7 +50,7 @@ struct BodyKinematics {
   double m = 0.0;  ///< kg
   double I = 0.0;  ///< about the CoG, kg m^2
   Vector2 p_HG_H{0.0, 0.0}, v_HG_H{0.0, 0.0}, a_HG_H{0.0, 0.0};  ///< CoG G relative to H
-  double gamma_r = 0.0, gamma_r_dot = 0.0, gamma_r_ddot = 0.0;    ///< (29) angle relative to the hull
+  double gamma_r = 0.0, gamma_r_dot = 0.0, gamma_r_ddot = 0.0;  ///< (29) angle rel. to the hull
 };
 
 /// Output of ComputeRowerBodies.
@@ -82,7 +82,7 @@ void ComputeRowerBodies(const RowerSegments& seg, const Vector2& p_HF_H, const R
 /// Loads ON the rower, hull frame (x bow, y up), N and N m. The hull receives
 /// -P_H at F and -Q_H at S.
 struct RowerLoads {
-  Vector2 P_H{0.0, 0.0};  ///< from the foot-stretcher at F (x > 0 in the drive: pushes the rower bow-ward)
+  Vector2 P_H{0.0, 0.0};  ///< from the stretcher at F (x > 0 in the drive: bow-ward)
   Vector2 Q_H{0.0, 0.0};  ///< from the seat at S; Q_x = 0 (rollers), Q_y > 0 carries weight
   double M_s = 0.0;       ///< shoulder: M_2^1, trunk on the arms, N m
   double M_h = 0.0;       ///< hip (lumbar): M_3^2, pelvis on the trunk, N m
