@@ -118,7 +118,8 @@ TEST_P(SegmentationSweep, RecoversEveryStrokeWithSubSampleTiming) {
 
 INSTANTIATE_TEST_SUITE_P(
     RatesAndNoise, SegmentationSweep,
-    ::testing::Values(Case{25, 20, 0.0, 2e-3}, Case{50, 16, 0.0, 1e-3}, Case{50, 32, 0.0, 1e-3},
+    ::testing::Values(Case{25, 20, 0.0, 2e-3}, Case{25, 48, 0.0, 2e-3}, Case{25, 16, 0.0, 2e-3},
+                      Case{25, 30, 0.005, 30e-3}, Case{50, 16, 0.0, 1e-3}, Case{50, 32, 0.0, 1e-3},
                       Case{100, 24, 0.0, 5e-4}, Case{100, 48, 0.0, 5e-4},
                       Case{1000, 36, 0.0, 1e-4}, Case{50, 24, 0.005, 20e-3},
                       Case{100, 32, 0.005, 12e-3}, Case{1000, 20, 0.005, 6e-3},
