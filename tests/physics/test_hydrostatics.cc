@@ -42,8 +42,8 @@ TEST_P(Equilibrium, LevelLoadFloatsAtTheArchimedesDraught) {
     const FloatingEquilibrium eq = SolveFloatingEquilibrium(fit, kRho, m, Vector2(0.0, 0.15));
     EXPECT_NEAR(eq.psi, 0.0, 1e-9);
     const double h = std::sqrt(8.0 * p.T * m / (kRho * kPi * p.L * p.B));
-    EXPECT_NEAR(eq.y_H, -p.p_HK_H.y() - h, 5e-4);  // m; fit error, measured about 1e-4
-    EXPECT_TRUE(RelNear(kRho * hull.Compute(eq.y_H, eq.psi).V_imm, m, 1e-2));
+    EXPECT_NEAR(eq.y_H, -p.p_HK_H.y() - h, 1e-3);  // m; fit error, measured <= 3e-4
+    EXPECT_TRUE(RelNear(kRho * hull.Compute(eq.y_H, eq.psi).V_imm, m, 1e-2));  // measured <= 3.2e-3
   }
 }
 
@@ -62,7 +62,7 @@ TEST_P(Equilibrium, OffCentreLoadTrimsUntilBIsUnderG) {
     const HullGeometry g = hull.Compute(eq.y_H, eq.psi);
     EXPECT_TRUE(RelNear(kRho * g.V_imm, m, 1e-2));
     const Vector2 p_GB_W = RotateZ(eq.psi, g.p_HB_H - p_HG_H);
-    EXPECT_NEAR(p_GB_W.x(), 0.0, 1e-5);  // m
+    EXPECT_NEAR(p_GB_W.x(), 0.0, 1e-7);  // m, measured <= 5e-9
     EXPECT_LT(p_GB_W.y(), 0.0);           // B below G
     // Zero net moment about G: buoyancy moment about H balances the weight's.
     const double weight_moment = Cross2(RotateZ(eq.psi, p_HG_H), Vector2(0.0, -m * kGravity));

@@ -70,9 +70,10 @@ TEST(ParaboloidHull, PitchedVolumeAndCentroidMatchBruteForce) {
     double V = 0.0;
     Vector2 B;
     BruteForce(p, y_H, psi, V, B);
-    EXPECT_TRUE(RelNear(g.V_imm, V, 2e-4)) << "psi " << psi;
-    EXPECT_NEAR(g.p_HB_H.x(), B.x(), 2e-3) << "psi " << psi;
-    EXPECT_NEAR(g.p_HB_H.y(), B.y(), 2e-4) << "psi " << psi;
+    // Midpoint-rule error, measured: V 3e-7 relative, B x 2e-7 m, B y 1.3e-8 m.
+    EXPECT_TRUE(RelNear(g.V_imm, V, 3e-6)) << "psi " << psi;
+    EXPECT_NEAR(g.p_HB_H.x(), B.x(), 2e-6) << "psi " << psi;
+    EXPECT_NEAR(g.p_HB_H.y(), B.y(), 2e-7) << "psi " << psi;
   }
 }
 
