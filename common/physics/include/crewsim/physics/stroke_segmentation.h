@@ -90,9 +90,11 @@ struct StrokeDetectorParams {
   /// rad, smallest catch-to-finish (and finish-to-catch) excursion of a real
   /// stroke; 20 deg rejects paddling-in-place wobbles, keeps arms-only drills.
   double min_arc = 20.0 * kRadPerDegree;
-  /// s, shortest drive accepted: about half the 0.6-0.7 s drive at 48 spm.
+  /// s, shortest drive accepted: about a third of the 0.70 s drive at 48 spm
+  /// (tau_a(r) fit of Formaggia et al. 2009 after Atkinson, REFERENCE.md).
   double min_drive_duration = 0.25;
-  /// s, shortest recovery accepted: about a third of the recovery at 48 spm.
+  /// s, shortest recovery accepted: under half the 0.55 s recovery at 48 spm
+  /// (1.25 s cycle minus that drive).
   double min_recovery_duration = 0.25;
   /// s, longest stroke reported (8 spm); longer ones are pauses, not strokes.
   double max_stroke_period = 7.5;
