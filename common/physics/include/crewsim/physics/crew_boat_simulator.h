@@ -1,0 +1,88 @@
+// Integrates one crew boat in time with SUNDIALS ARKODE (explicit Runge-Kutta
+// with adaptive error control and root finding).
+//
+// State y = [X, Y, psi, X_dot, Y_dot, psi_dot, <seat states>...]: the hull's
+// planar pose and rates (world frame) followed by each seat source's states
+// (the synthetic rower's oar angle and handle work). Phase changes of the
+// synthetic rowers (catch, finish) and the finish line are roots of event
+// functions; at each root the seat switches phase and the integrator is
+// re-initialised at the root with the last step size, so no step straddles a
+// discontinuity of the right-hand side. Samples are produced at a fixed
+// output interval from ARKODE's dense output (no extra steps).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "crewsim/physics/crew_boat_model.h"
+#include "crewsim/physics/crew_dynamics.h"
+#include "crewsim/physics/seat_source.h"
+
+namespace crewsim::physics {
+
+struct SimulationOptions {
+  double distance_m = 2000.0;        ///< stop at this distance (0: run max_time_s)
+  double max_time_s = 900.0;         ///< hard stop, s
+  double output_interval_s = 0.01;   ///< sample period, s
+  bool compute_loads = true;         ///< inverse dynamics per sample (P, Q, T, moments)
+  double rtol = 1e-4;                ///< relative tolerance
+  double initial_speed_mps = 0.0;    ///< 0: a standing start
+  void validate() const;
+};
+
+struct SeatSample {
+  double phi = 0.0;        ///< mean sweep angle of the seat's oars, rad
+  double alpha = 0.0;      ///< mean vertical angle, rad
+  double F = 0.0;          ///< sum of handle forces, N
+  double x_SF = 0.0;       ///< seat position from F, m
+  double theta = 0.0;      ///< trunk angle, rad
+  double Px = 0.0, Py = 0.0, Qy = 0.0;  ///< stretcher and seat forces on the rower, N
+  double Tx = 0.0, Ty = 0.0;            ///< oarlock forces on the hull, summed, N
+  double M_s = 0.0, M_h = 0.0, M_k = 0.0;  ///< joint moments, N m
+  bool drive = false;
+};
+
+struct BoatSample {
+  double t = 0.0;          ///< s
+  double distance = 0.0;   ///< m from the start
+  double speed = 0.0;      ///< forward speed v, m/s
+  double accel = 0.0;      ///< forward acceleration v_dot, m/s^2
+  double heave = 0.0;      ///< height of H above its rest height, m
+  double pitch = 0.0;      ///< psi, rad
+  double drag = 0.0;       ///< R along x, N
+  std::vector<SeatSample> seats;
+};
+
+struct SimulationStats {
+  long steps = 0, rhs_evals = 0, events = 0, error_test_fails = 0;
+  double t_end = 0.0, distance = 0.0;
+  bool finished = false;   ///< reached distance_m
+  long hgv_out_of_range = 0;  ///< samples whose attitude left the HGV fit range
+};
+
+class CrewBoatSimulator {
+ public:
+  using SampleCallback = std::function<void(const BoatSample&)>;
+
+  CrewBoatSimulator(std::shared_ptr<const CrewBoatModel> model,
+                    std::vector<std::unique_ptr<SeatSource>> seats, const SimulationOptions& options);
+  ~CrewBoatSimulator();
+  CrewBoatSimulator(const CrewBoatSimulator&) = delete;
+  CrewBoatSimulator& operator=(const CrewBoatSimulator&) = delete;
+
+  /// Runs to the finish (or max time), calling `on_sample` every output
+  /// interval and once at the finish. Throws crewsim::Error on solver failure.
+  SimulationStats Run(const SampleCallback& on_sample);
+
+  const CrewBoatModel& model() const;
+  const SeatSource& seat(int i) const;
+  /// Rest height of H (the heave reference), m.
+  double rest_height() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace crewsim::physics

@@ -1,0 +1,127 @@
+// A closed-loop synthetic rower: stroke kinematics and handle force over the
+// stroke cycle, driven through the water by a blade-slip law (blade_slip.h).
+//
+// Beyond the paper, which prescribes measured forces, this rower lets the
+// water push back: during the drive the handle force is a published-shape
+// profile of the drive progress s = (phi - phi_c)/(phi_f - phi_c), and the
+// oar's sweep rate follows from (S2), so a faster boat gives the blade less
+// grip and power maps to speed as on water. The body follows the oar:
+//   drive (s from the oar angle): legs over s in [0, s_legs], trunk swing over
+//     [s_trunk0, s_trunk1], arms (massless) take up the rest (Kleshnev 2010,
+//     "temporal structure": legs first, trunk, arms last);
+//   recovery (sigma = time since finish / recovery time): the reverse order,
+//     arms and trunk first over [0, sigma_trunk], the slide over
+//     [sigma_legs, 1], the oar back along a cubic Hermite curve.
+// Every transition is a quintic smootherstep, so seat and trunk position,
+// velocity and acceleration are continuous at catch and finish.
+//
+// Handle force profile, per oar: F = (A g(s))^2 with
+//   g(s) = (1 - (1-s)^m) (1-s)^q / g_max,  m = 2.25, q = 1.25,
+// peak at s = 0.40, mean/peak = 0.49 over the drive: the front-loaded curve of
+// Kleshnev (2002, "Moving the rowers", the paper's [35]) and Hill & Fahrig
+// (2009), peak near 40 % of the drive.
+//
+// Stroke to stroke, the amplitude A, the recovery time and the catch angle
+// vary by independent Gaussian factors (variability), so the regularity
+// index lambda (eq. 32) of this rower is not zero. A per-stroke controller
+// adjusts A to reach a target power (mean handle power over a cycle, as an
+// ergometer shows it) or a target drive ratio.
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "crewsim/physics/blade_slip.h"
+#include "crewsim/physics/seat_kinematics.h"
+
+namespace crewsim::physics {
+
+struct SyntheticRowerParams {
+  double rate_spm = 32.0;          ///< target stroke rate, strokes/min
+  /// Target mean handle power over a stroke cycle, all oars of the seat, W.
+  /// When > 0 the force amplitude is controlled stroke by stroke to reach it.
+  double power_W = 0.0;
+  /// Peak handle force per oar, N. Used as is when power_W and drive_ratio are
+  /// 0, else as the first stroke's value (0: estimated from power_W).
+  double peak_force_N = 0.0;
+  /// Target drive time / cycle time when power_W = 0 and > 0 (e.g. 0.4).
+  double drive_ratio = 0.0;
+  double catch_angle_deg = -60.0;  ///< sculling -60..-65, sweep about -50 (REFERENCE.md)
+  double finish_angle_deg = 40.0;  ///< sculling about +40, sweep about +33
+  double trunk_catch_deg = 25.0;   ///< forward lean from vertical at the catch
+  double trunk_finish_deg = 20.0;  ///< layback from vertical at the finish
+  double alpha_drive_deg = 4.0;    ///< oar vertical angle with the blade buried
+  double alpha_recovery_deg = -2.0;  ///< blade clear of the water
+  double s_legs = 0.75, s_trunk0 = 0.15, s_trunk1 = 0.90;  ///< drive sequencing
+  double sigma_trunk = 0.45, sigma_legs = 0.30;            ///< recovery sequencing
+  double variability = 0.0;        ///< relative std of A and recovery time; catch angle std = 2 deg x this/0.05
+  double start_delay_s = 0.0;      ///< hold at the catch until this time (rhythm offset)
+  std::uint64_t seed = 1;          ///< random stream for variability
+  void validate() const;
+};
+
+/// Geometry the rower rows with (from the seat rigging and anthropometry).
+struct SyntheticRowerRig {
+  double l_i = 0.88;       ///< inboard, m
+  double l_b = 1.765;      ///< pin to blade centre, m
+  int n_oars = 2;          ///< 2 sculling, 1 sweep
+  double x_SF_catch = 0.36, x_SF_finish = 0.92;  ///< seat travel from F, m
+  BladeSlipParams blade;
+  void validate() const;
+};
+
+class SyntheticRower {
+ public:
+  enum class Phase { kHold, kDrive, kRecovery };
+
+  SyntheticRower(const SyntheticRowerParams& params, const SyntheticRowerRig& rig);
+
+  /// Kinematics and forces at time t for oar angle phi (the seat's ODE state)
+  /// and boat forward speed v. No allocation.
+  void Evaluate(double t, double phi, double v, SeatKinematics* out) const;
+
+  /// Zero crossing marks the end of the current phase (root function).
+  double EventFunction(double t, double phi) const;
+
+  /// Called at a root of EventFunction: switches phase and, at a catch,
+  /// updates the per-stroke draws and the force controller. `work_J` is the
+  /// handle work integrated since t = 0 (the seat's second ODE state).
+  void OnEvent(double t, double phi, double v, double work_J);
+
+  Phase phase() const { return phase_; }
+  double catch_angle() const { return phi_c_; }
+  double amplitude() const { return A_; }
+  int strokes_started() const { return strokes_; }
+  /// Mean handle power and drive ratio of the last complete stroke.
+  double last_power_W() const { return last_power_W_; }
+  double last_drive_ratio() const { return last_ratio_; }
+  const SyntheticRowerParams& params() const { return p_; }
+  const SyntheticRowerRig& rig() const { return rig_; }
+
+  /// Normalised force shape g(s) and dg/ds (g_max = 1).
+  static void ForceShape(double s, double* g, double* dg);
+
+ private:
+  void StartDrive(double t, double phi);
+  void StartRecovery(double t, double phi, double v);
+
+  SyntheticRowerParams p_;
+  SyntheticRowerRig rig_;
+  Phase phase_ = Phase::kHold;
+  double t_phase_ = 0.0;         // start of the current phase, s
+  double phi_c_ = 0.0, phi_f_ = 0.0;  // this stroke's catch and finish angles
+  double A_ = 0.0;               // sqrt of peak force per oar, sqrt(N)
+  double A_stroke_ = 0.0;        // this stroke's amplitude (with variability)
+  double T_rec_ = 1.0;           // this recovery's duration, s
+  double theta_c_ = 0.0, theta_f_ = 0.0;
+  double alpha_drive_ = 0.0, alpha_recovery_ = 0.0, cos_alpha_drive_ = 1.0, cos_alpha_recovery_ = 1.0;
+  // recovery oar path: cubic Hermite from (phi_f, w0) to (phi_c, w1) over T_rec
+  double rec_phi0_ = 0.0, rec_phi1_ = 0.0, rec_w0_ = 0.0, rec_w1_ = 0.0;
+  double t_catch_ = 0.0, t_finish_ = 0.0, work_at_catch_ = 0.0;
+  int strokes_ = 0;
+  double last_power_W_ = 0.0, last_ratio_ = 0.0;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace crewsim::physics

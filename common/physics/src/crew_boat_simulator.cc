@@ -1,0 +1,296 @@
+#include "crewsim/physics/crew_boat_simulator.h"
+
+#include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "crewsim/physics/crew_loads.h"
+#include "crewsim/physics/hydrostatics.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::physics {
+namespace {
+
+constexpr int kHullStates = 6;
+
+// The one place SUNDIALS return flags become crewsim errors.
+void Check(int flag, const char* call) {
+  if (flag < 0) {
+    throw Error(util::StrCat("SUNDIALS ", call, " failed: ", ERKStepGetReturnFlagName(flag),
+                             " (", flag, ")"));
+  }
+}
+
+}  // namespace
+
+void SimulationOptions::validate() const {
+  constexpr const char* kObj = "SimulationOptions";
+  util::RequireInRange(kObj, "distance_m", distance_m, 0.0, 20000.0, "m");
+  util::RequireInRange(kObj, "max_time_s", max_time_s, 0.01, 36000.0, "s");
+  util::RequireInRange(kObj, "output_interval_s", output_interval_s, 1e-4, 10.0, "s");
+  util::RequireInRange(kObj, "rtol", rtol, 1e-10, 1e-2);
+  util::RequireInRange(kObj, "initial_speed_mps", initial_speed_mps, 0.0, 8.0, "m/s");
+}
+
+struct CrewBoatSimulator::Impl {
+  std::shared_ptr<const CrewBoatModel> model;
+  std::vector<std::unique_ptr<SeatSource>> seats;
+  std::vector<int> offset;        // index of each seat's first state in y
+  std::vector<int> event_seat;    // root index -> seat index (last root: finish line)
+  SimulationOptions options;
+  std::vector<SeatKinematics> kin;  // scratch, one per seat
+  CrewDynamicsResult dyn;
+  int n = 0;
+  double rest_height = 0.0;
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector dky = nullptr;  // scratch for dense-output derivatives
+  void* mem = nullptr;
+
+  HullState Hull(const double* s) const {
+    return HullState{s[0], s[1], s[2], s[3], s[4], s[5]};
+  }
+
+  // Fills kin and dyn; writes ydot if given.
+  void Derivatives(double t, const double* s, double* ydot) {
+    const HullState hull = Hull(s);
+    const double v = hull.v();
+    for (std::size_t i = 0; i < seats.size(); ++i) {
+      seats[i]->Evaluate(t, s + offset[i], v, &kin[i]);
+    }
+    ComputeCrewDynamics(*model, hull, kin.data(), &dyn);
+    if (ydot == nullptr) return;
+    ydot[0] = s[3];
+    ydot[1] = s[4];
+    ydot[2] = s[5];
+    ydot[3] = dyn.X_ddot;
+    ydot[4] = dyn.Y_ddot;
+    ydot[5] = dyn.psi_ddot;
+    for (std::size_t i = 0; i < seats.size(); ++i) {
+      seats[i]->StateDerivative(kin[i], ydot + offset[i]);
+    }
+  }
+
+  static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    self->Derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+
+  static int Roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    const double* s = N_VGetArrayPointer(y);
+    std::size_t r = 0;
+    for (std::size_t i = 0; i < self->seats.size(); ++i) {
+      if (self->seats[i]->has_events()) g[r++] = self->seats[i]->Event(t, s + self->offset[i]);
+    }
+    g[r] = self->options.distance_m > 0.0 ? s[0] - self->options.distance_m : -1.0;
+    return 0;
+  }
+
+  // A sample at t. With `dense`, the hull acceleration comes from ARKODE's
+  // dense output (no right-hand-side evaluation) unless loads are wanted.
+  void Fill(double t, const double* s, bool dense, BoatSample* out) {
+    const HullState hull = Hull(s);
+    if (dense && !options.compute_loads) {
+      for (std::size_t i = 0; i < seats.size(); ++i) {
+        seats[i]->Evaluate(t, s + offset[i], hull.v(), &kin[i]);
+      }
+      Check(ERKStepGetDky(mem, t, 1, dky), "ERKStepGetDky");
+      const double* yd = N_VGetArrayPointer(dky);
+      const double c = std::cos(hull.psi), sn = std::sin(hull.psi);
+      dyn.v = hull.v();
+      dyn.v_dot = c * yd[3] + sn * yd[4] + hull.psi_dot * (-sn * hull.X_dot + c * hull.Y_dot);
+      dyn.drag_N = 0.0;
+    } else {
+      Derivatives(t, s, nullptr);
+    }
+    out->t = t;
+    out->distance = s[0];
+    out->speed = dyn.v;
+    out->accel = dyn.v_dot;
+    out->heave = s[1] - rest_height;
+    out->pitch = s[2];
+    out->drag = dyn.drag_N;
+    out->seats.resize(seats.size());
+    for (std::size_t i = 0; i < seats.size(); ++i) {
+      const SeatKinematics& k = kin[i];
+      SeatSample& q = out->seats[i];
+      q.phi = q.alpha = q.F = 0.0;
+      for (int j = 0; j < k.n_oars; ++j) {
+        q.phi += k.oar[static_cast<std::size_t>(j)].phi / k.n_oars;
+        q.alpha += k.oar[static_cast<std::size_t>(j)].alpha / k.n_oars;
+        q.F += k.oar[static_cast<std::size_t>(j)].F;
+      }
+      q.x_SF = k.x_SF;
+      q.theta = k.theta;
+      q.drive = k.blade_in_water;
+      if (options.compute_loads) {
+        const SeatLoads L = ComputeSeatLoads(model->seats[i], k, hull, dyn);
+        q.Px = L.rower.P_H.x();
+        q.Py = L.rower.P_H.y();
+        q.Qy = L.rower.Q_H.y();
+        q.Tx = q.Ty = 0.0;
+        for (int j = 0; j < k.n_oars; ++j) {
+          q.Tx += L.T_on_hull_H[static_cast<std::size_t>(j)].x();
+          q.Ty += L.T_on_hull_H[static_cast<std::size_t>(j)].y();
+        }
+        q.M_s = L.rower.M_s;
+        q.M_h = L.rower.M_h;
+        q.M_k = L.rower.M_k;
+      }
+    }
+  }
+};
+
+CrewBoatSimulator::CrewBoatSimulator(std::shared_ptr<const CrewBoatModel> model,
+                                     std::vector<std::unique_ptr<SeatSource>> seats,
+                                     const SimulationOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  options.validate();
+  CREWSIM_THROW_UNLESS(model != nullptr, "CrewBoatSimulator needs a model");
+  CREWSIM_THROW_UNLESS(static_cast<int>(seats.size()) == model->seat_count(), "the ",
+                       BoatClassName(model->boat), " has ", model->seat_count(),
+                       " seats but ", seats.size(), " seat sources were given");
+  Impl& m = *impl_;
+  m.model = std::move(model);
+  m.seats = std::move(seats);
+  m.options = options;
+  m.kin.resize(m.seats.size());
+  m.n = kHullStates;
+  for (const auto& s : m.seats) {
+    CREWSIM_THROW_UNLESS(s != nullptr, "null seat source");
+    m.offset.push_back(m.n);
+    m.n += s->state_size();
+  }
+
+  Check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
+  m.y = N_VNew_Serial(m.n, m.ctx);
+  m.dky = N_VNew_Serial(m.n, m.ctx);
+  CREWSIM_THROW_UNLESS(m.y != nullptr && m.dky != nullptr, "N_VNew_Serial failed");
+  double* s = N_VGetArrayPointer(m.y);
+  std::fill(s, s + m.n, 0.0);
+  for (std::size_t i = 0; i < m.seats.size(); ++i) m.seats[i]->InitialState(s + m.offset[i]);
+
+  // Float the boat at rest with the crew in its starting posture.
+  for (std::size_t i = 0; i < m.seats.size(); ++i) m.seats[i]->Evaluate(0.0, s + m.offset[i], 0.0, &m.kin[i]);
+  const FloatingEquilibrium eq = SolveFloatingEquilibrium(
+      *m.model->hgv, m.model->drag.rho_w, m.model->TotalMass(), SystemCoG(*m.model, m.kin.data()));
+  s[1] = eq.y_H;
+  s[2] = eq.psi;
+  s[3] = options.initial_speed_mps * std::cos(eq.psi);
+  s[4] = options.initial_speed_mps * std::sin(eq.psi);
+  m.rest_height = eq.y_H;
+
+  m.mem = ERKStepCreate(&Impl::Rhs, 0.0, m.y, m.ctx);
+  CREWSIM_THROW_UNLESS(m.mem != nullptr, "ERKStepCreate failed");
+  Check(ERKStepSetUserData(m.mem, &m), "ERKStepSetUserData");
+  // Absolute tolerances per component: 1 um, 1 um/s, 1 urad, ..., 1 mJ.
+  N_Vector atol = N_VClone(m.y);
+  double* a = N_VGetArrayPointer(atol);
+  a[0] = a[1] = 1e-6;
+  a[2] = 1e-7;
+  a[3] = a[4] = 1e-6;
+  a[5] = 1e-6;
+  for (std::size_t i = 0; i < m.seats.size(); ++i) {
+    for (int j = 0; j < m.seats[i]->state_size(); ++j) a[m.offset[i] + j] = j == 0 ? 1e-6 : 1e-2;
+  }
+  Check(ERKStepSVtolerances(m.mem, options.rtol, atol), "ERKStepSVtolerances");
+  N_VDestroy(atol);
+  Check(ERKStepSetTableNum(m.mem, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+  // Cubic Hermite dense output uses only the FSAL end-point derivatives; higher
+  // degrees cost extra right-hand-side evaluations every step.
+  Check(ERKStepSetInterpolantDegree(m.mem, 3), "ERKStepSetInterpolantDegree");
+  Check(ERKStepSetMaxNumSteps(m.mem, 200000), "ERKStepSetMaxNumSteps");
+  Check(ERKStepSetMaxStep(m.mem, 0.05), "ERKStepSetMaxStep");
+  int n_roots = 1;
+  for (std::size_t i = 0; i < m.seats.size(); ++i) {
+    if (m.seats[i]->has_events()) {
+      m.event_seat.push_back(static_cast<int>(i));
+      ++n_roots;
+    }
+  }
+  Check(ERKStepRootInit(m.mem, n_roots, &Impl::Roots), "ERKStepRootInit");
+  std::vector<int> dir(static_cast<std::size_t>(n_roots), 1);
+  Check(ERKStepSetRootDirection(m.mem, dir.data()), "ERKStepSetRootDirection");
+  Check(ERKStepSetNoInactiveRootWarn(m.mem), "ERKStepSetNoInactiveRootWarn");
+}
+
+CrewBoatSimulator::~CrewBoatSimulator() {
+  if (impl_->mem != nullptr) ERKStepFree(&impl_->mem);
+  if (impl_->y != nullptr) N_VDestroy(impl_->y);
+  if (impl_->dky != nullptr) N_VDestroy(impl_->dky);
+  if (impl_->ctx != nullptr) SUNContext_Free(&impl_->ctx);
+}
+
+const CrewBoatModel& CrewBoatSimulator::model() const { return *impl_->model; }
+const SeatSource& CrewBoatSimulator::seat(int i) const {
+  return *impl_->seats.at(static_cast<std::size_t>(i));
+}
+double CrewBoatSimulator::rest_height() const { return impl_->rest_height; }
+
+SimulationStats CrewBoatSimulator::Run(const SampleCallback& on_sample) {
+  Impl& m = *impl_;
+  SimulationStats stats;
+  BoatSample sample;
+  sample.seats.reserve(m.seats.size());
+  double* s = N_VGetArrayPointer(m.y);
+  double t = 0.0;
+  long steps_before = 0, rhs_before = 0, fails_before = 0;  // counters reset on re-initialisation
+  auto counters = [&](long* steps, long* rhs, long* fails) {
+    long nst = 0, nfe = 0, netf = 0;
+    ERKStepGetNumSteps(m.mem, &nst);
+    ERKStepGetNumRhsEvals(m.mem, &nfe);
+    ERKStepGetNumErrTestFails(m.mem, &netf);
+    *steps = steps_before + nst;
+    *rhs = rhs_before + nfe;
+    *fails = fails_before + netf;
+  };
+  m.Fill(t, s, false, &sample);
+  if (on_sample) on_sample(sample);
+  std::vector<int> found(m.event_seat.size() + 1, 0);
+  long k_out = 1;
+  double t_out = m.options.output_interval_s;
+  while (true) {
+    const double t_target = std::min(t_out, m.options.max_time_s);
+    const int flag = ERKStepEvolve(m.mem, t_target, m.y, &t, ARK_NORMAL);
+    Check(flag, "ERKStepEvolve");
+    if (flag == ARK_ROOT_RETURN) {
+      Check(ERKStepGetRootInfo(m.mem, found.data()), "ERKStepGetRootInfo");
+      if (found.back() != 0) {  // the finish line
+        stats.finished = true;
+        m.Fill(t, s, true, &sample);
+        if (on_sample) on_sample(sample);
+        break;
+      }
+      const double v = m.Hull(s).v();
+      for (std::size_t r = 0; r + 1 < found.size(); ++r) {
+        if (found[r] == 0) continue;
+        const auto i = static_cast<std::size_t>(m.event_seat[r]);
+        m.seats[i]->OnEvent(t, s + m.offset[i], v);
+        ++stats.events;
+      }
+      double h_last = 0.0;
+      ERKStepGetLastStep(m.mem, &h_last);
+      counters(&steps_before, &rhs_before, &fails_before);
+      Check(ERKStepReInit(m.mem, &Impl::Rhs, t, m.y), "ERKStepReInit");
+      if (h_last > 0.0) Check(ERKStepSetInitStep(m.mem, h_last), "ERKStepSetInitStep");
+      continue;
+    }
+    m.Fill(t, s, true, &sample);
+    if (!m.model->hgv->InRange(s[1], s[2])) ++stats.hgv_out_of_range;
+    if (on_sample) on_sample(sample);
+    if (t >= m.options.max_time_s) break;
+    ++k_out;
+    t_out = static_cast<double>(k_out) * m.options.output_interval_s;
+  }
+  counters(&stats.steps, &stats.rhs_evals, &stats.error_test_fails);
+  stats.t_end = t;
+  stats.distance = s[0];
+  return stats;
+}
+
+}  // namespace crewsim::physics

@@ -1,0 +1,117 @@
+#include "crewsim/physics/recorded_seat.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "crewsim/physics/frames.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::physics {
+namespace {
+
+// Catmull-Rom value, first and second derivative at fraction u of interval
+// [t1, t2] with neighbours (t0, y0) and (t3, y3); non-uniform tangents.
+struct Cubic {
+  double f, df, ddf;
+};
+
+Cubic CatmullRom(double t0, double y0, double t1, double y1, double t2, double y2, double t3,
+                 double y3, double t) {
+  const double h = t2 - t1;
+  const double m1 = (y2 - y0) / (t2 - t0);
+  const double m2 = (y3 - y1) / (t3 - t1);
+  const double u = (t - t1) / h, u2 = u * u, u3 = u2 * u;
+  const double f = (2 * u3 - 3 * u2 + 1) * y1 + (u3 - 2 * u2 + u) * h * m1 +
+                   (-2 * u3 + 3 * u2) * y2 + (u3 - u2) * h * m2;
+  const double df = ((6 * u2 - 6 * u) * y1 + (3 * u2 - 4 * u + 1) * h * m1 +
+                     (-6 * u2 + 6 * u) * y2 + (3 * u2 - 2 * u) * h * m2) / h;
+  const double ddf = ((12 * u - 6) * y1 + (6 * u - 4) * h * m1 + (-12 * u + 6) * y2 +
+                      (6 * u - 2) * h * m2) / (h * h);
+  return {f, df, ddf};
+}
+
+}  // namespace
+
+RecordedSeat::RecordedSeat(std::vector<RigSample> samples, int n_oars, double l_i, double l_b)
+    : samples_(std::move(samples)), n_oars_(n_oars), l_i_(l_i), l_b_(l_b) {
+  CREWSIM_THROW_UNLESS(n_oars == 1 || n_oars == 2, "RecordedSeat: n_oars = ", n_oars,
+                       ": must be 1 or 2");
+  CREWSIM_THROW_UNLESS(samples_.size() >= 4, "RecordedSeat needs at least 4 samples, got ",
+                       samples_.size());
+  for (std::size_t i = 0; i < samples_.size(); ++i) {
+    const RigSample& s = samples_[i];
+    const std::string where = util::StrCat("rig sample ", i, " (t = ", s.t, " s)");
+    CREWSIM_THROW_UNLESS(std::isfinite(s.t), where, ": time is not finite");
+    CREWSIM_THROW_UNLESS(i == 0 || s.t > samples_[i - 1].t, where,
+                         ": time does not increase (previous t = ", samples_[i - 1].t, ")");
+    util::RequireInRange(where, "x_SF", s.x_SF, 0.0, 1.6, "m");
+    if (!std::isnan(s.theta)) util::RequireInRange(where, "theta", s.theta, 0.2, 2.9, "rad");
+    for (int j = 0; j < n_oars; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      util::RequireInRange(where, "phi", s.phi[k], -1.6, 1.6, "rad");
+      util::RequireInRange(where, "alpha", s.alpha[k], -0.6, 0.6, "rad");
+      util::RequireInRange(where, "F", s.F[k], -200.0, 3000.0, "N");
+    }
+  }
+}
+
+void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKinematics* out) const {
+  SeatKinematics& k = *out;
+  k.n_oars = n_oars_;
+  const std::size_t n = samples_.size();
+  const double tc = std::clamp(t, samples_.front().t, samples_.back().t);
+  // Find interval [i, i+1] containing tc, starting from the cursor.
+  std::size_t i = std::min(cursor_, n - 2);
+  while (i + 2 < n && samples_[i + 1].t <= tc) ++i;
+  while (i > 0 && samples_[i].t > tc) --i;
+  cursor_ = i;
+  const RigSample& s0 = samples_[i > 0 ? i - 1 : 0];
+  const RigSample& s1 = samples_[i];
+  const RigSample& s2 = samples_[i + 1];
+  const RigSample& s3 = samples_[std::min(i + 2, n - 1)];
+  // Endpoints reuse the interval's own points as neighbours (one-sided slopes).
+  const double t0 = i > 0 ? s0.t : s1.t - (s2.t - s1.t);
+  const double t3 = i + 2 < n ? s3.t : s2.t + (s2.t - s1.t);
+  auto interp = [&](auto get) {
+    const double y0 = i > 0 ? get(s0) : 2 * get(s1) - get(s2);
+    const double y3 = i + 2 < n ? get(s3) : 2 * get(s2) - get(s1);
+    return CatmullRom(t0, y0, s1.t, get(s1), s2.t, get(s2), t3, y3, tc);
+  };
+  const bool outside = t < samples_.front().t || t > samples_.back().t;
+  const Cubic x = interp([](const RigSample& s) { return s.x_SF; });
+  k.x_SF = x.f;
+  k.x_SF_dot = outside ? 0.0 : x.df;
+  k.x_ddot0 = outside ? 0.0 : x.ddf;
+  k.x_ddot1 = 0.0;
+  if (std::isnan(s1.theta)) {
+    k.theta = kPi / 2;
+    k.theta_dot = k.theta_ddot0 = 0.0;
+  } else {
+    const Cubic th = interp([](const RigSample& s) { return std::isnan(s.theta) ? kPi / 2 : s.theta; });
+    k.theta = th.f;
+    k.theta_dot = outside ? 0.0 : th.df;
+    k.theta_ddot0 = outside ? 0.0 : th.ddf;
+  }
+  k.theta_ddot1 = 0.0;
+  k.blade_in_water = false;
+  k.present = !outside;
+  for (int j = 0; j < n_oars_; ++j) {
+    const auto q = static_cast<std::size_t>(j);
+    OarState& o = k.oar[q];
+    const Cubic phi = interp([q](const RigSample& s) { return s.phi[q]; });
+    const Cubic alpha = interp([q](const RigSample& s) { return s.alpha[q]; });
+    const double F1 = s1.F[q], F2 = s2.F[q];  // force: linear, never overshoots
+    const double u = (tc - s1.t) / (s2.t - s1.t);
+    o.phi = phi.f;
+    o.phi_dot = outside ? 0.0 : phi.df;
+    o.alpha = alpha.f;
+    o.F = outside ? 0.0 : std::max(0.0, F1 + u * (F2 - F1));
+    o.F_bn = o.F * l_i_ / l_b_;  // (26) massless lever
+    o.cos_phi = std::cos(o.phi);
+    o.sin_phi = std::sin(o.phi);
+    o.cos_alpha = std::cos(o.alpha);
+    if (o.F > 0.0) k.blade_in_water = true;
+  }
+}
+
+}  // namespace crewsim::physics

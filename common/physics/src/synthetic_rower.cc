@@ -1,0 +1,282 @@
+#include "crewsim/physics/synthetic_rower.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "crewsim/physics/frames.h"
+#include "crewsim/physics/smooth_step.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::physics {
+namespace {
+
+// Force-shape exponents and the maximum of the un-normalised shape, found
+// numerically (max over s of (1 - (1-s)^m) (1-s)^q at s = 0.40).
+constexpr double kShapeM = 2.25;
+constexpr double kShapeQ = 1.25;
+constexpr double kForceFloorS = 0.02;
+// Fraction of the slide spent accelerating (and decelerating) the seat.
+constexpr double kSlideRamp = 0.3;
+
+double ShapeRaw(double s) {
+  return (1.0 - std::pow(1.0 - s, kShapeM)) * std::pow(1.0 - s, kShapeQ);
+}
+static_assert(kShapeM == 2.25 && kShapeQ == 1.25, "ForceShape uses quarter powers");
+
+double ShapeMax() {
+  static const double g_max = [] {
+    double best = 0.0;
+    for (int i = 1; i < 4000; ++i) best = std::max(best, ShapeRaw(i / 4000.0));
+    return best;
+  }();
+  return g_max;
+}
+
+// Cubic Hermite basis on sigma in [0, 1] with its first two derivatives.
+struct Hermite {
+  double f, df, ddf;
+};
+
+Hermite HermiteCurve(double sigma, double T, double p0, double w0, double p1, double w1) {
+  const double s = sigma, s2 = s * s, s3 = s2 * s;
+  const double m0 = w0 * T, m1 = w1 * T;  // slopes in sigma units
+  const double f = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 +
+                   (s3 - s2) * m1;
+  const double df = (6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 +
+                    (3 * s2 - 2 * s) * m1;
+  const double ddf = (12 * s - 6) * p0 + (6 * s - 4) * m0 + (-12 * s + 6) * p1 + (6 * s - 2) * m1;
+  return {f, df / T, ddf / (T * T)};
+}
+
+}  // namespace
+
+void SyntheticRowerParams::validate() const {
+  constexpr const char* kObj = "SyntheticRowerParams";
+  util::RequireInRange(kObj, "rate_spm", rate_spm, 10.0, 60.0, "spm");
+  util::RequireInRange(kObj, "power_W", power_W, 0.0, 1500.0, "W");
+  util::RequireInRange(kObj, "peak_force_N", peak_force_N, 0.0, 3000.0, "N");
+  util::RequireInRange(kObj, "drive_ratio", drive_ratio, 0.0, 0.7);
+  if (drive_ratio > 0.0) util::RequireInRange(kObj, "drive_ratio", drive_ratio, 0.2, 0.7);
+  util::RequireInRange(kObj, "catch_angle_deg", catch_angle_deg, -80.0, -20.0, "deg");
+  util::RequireInRange(kObj, "finish_angle_deg", finish_angle_deg, 10.0, 60.0, "deg");
+  util::RequireInRange(kObj, "trunk_catch_deg", trunk_catch_deg, -10.0, 50.0, "deg");
+  util::RequireInRange(kObj, "trunk_finish_deg", trunk_finish_deg, -10.0, 45.0, "deg");
+  util::RequireInRange(kObj, "alpha_drive_deg", alpha_drive_deg, -5.0, 15.0, "deg");
+  util::RequireInRange(kObj, "alpha_recovery_deg", alpha_recovery_deg, -15.0, 5.0, "deg");
+  util::RequireInRange(kObj, "s_legs", s_legs, 0.2, 1.0);
+  util::RequireInRange(kObj, "s_trunk0", s_trunk0, 0.0, 0.8);
+  util::RequireInRange(kObj, "s_trunk1", s_trunk1, s_trunk0 + 0.1, 1.0);
+  util::RequireInRange(kObj, "sigma_trunk", sigma_trunk, 0.1, 1.0);
+  util::RequireInRange(kObj, "sigma_legs", sigma_legs, 0.0, 0.9);
+  util::RequireInRange(kObj, "variability", variability, 0.0, 0.3);
+  util::RequireInRange(kObj, "start_delay_s", start_delay_s, 0.0, 10.0, "s");
+}
+
+void SyntheticRowerRig::validate() const {
+  constexpr const char* kObj = "SyntheticRowerRig";
+  util::RequireInRange(kObj, "l_i", l_i, 0.5, 1.5, "m");
+  util::RequireInRange(kObj, "l_b", l_b, 1.0, 3.5, "m");
+  CREWSIM_THROW_UNLESS(n_oars == 1 || n_oars == 2, "SyntheticRowerRig.n_oars = ", n_oars,
+                       ": must be 1 (sweep) or 2 (sculling)");
+  util::RequireInRange(kObj, "x_SF_catch", x_SF_catch, 0.05, 1.5, "m");
+  util::RequireInRange(kObj, "x_SF_finish", x_SF_finish, x_SF_catch + 0.2, 2.0, "m");
+  blade.validate();
+}
+
+void SyntheticRower::ForceShape(double s, double* g, double* dg) {
+  if (s <= 0.0 || s >= 1.0) {
+    *g = 0.0;
+    *dg = s <= 0.0 ? kShapeM / ShapeMax() : 0.0;
+    return;
+  }
+  // Quarter powers by two square roots (pow is the costliest call on the
+  // right-hand side): (1-s)^(m-1) = (1-s)^1.25, (1-s)^(q-1) = (1-s)^0.25.
+  const double r4 = std::sqrt(std::sqrt(1.0 - s));
+  const double a = (1.0 - s) * r4;
+  const double b = r4;
+  const double rise = 1.0 - a * (1.0 - s);
+  const double fall = b * (1.0 - s);
+  const double inv = 1.0 / ShapeMax();
+  *g = rise * fall * inv;
+  *dg = (kShapeM * a * fall - rise * kShapeQ * b) * inv;
+}
+
+SyntheticRower::SyntheticRower(const SyntheticRowerParams& params, const SyntheticRowerRig& rig)
+    : p_(params), rig_(rig), rng_(params.seed) {
+  p_.validate();
+  rig_.validate();
+  alpha_drive_ = DegToRad(p_.alpha_drive_deg);
+  alpha_recovery_ = DegToRad(p_.alpha_recovery_deg);
+  cos_alpha_drive_ = std::cos(alpha_drive_);
+  cos_alpha_recovery_ = std::cos(alpha_recovery_);
+  theta_c_ = kPi / 2.0 + DegToRad(p_.trunk_catch_deg);
+  theta_f_ = kPi / 2.0 - DegToRad(p_.trunk_finish_deg);
+  phi_c_ = DegToRad(p_.catch_angle_deg);
+  phi_f_ = DegToRad(p_.finish_angle_deg);
+  double peak = p_.peak_force_N;
+  if (peak <= 0.0) {
+    if (p_.power_W > 0.0) {
+      // Work per oar per stroke over (mean/peak of the shape x handle travel).
+      const double T = 60.0 / p_.rate_spm;
+      const double travel = rig_.l_i * (phi_f_ - phi_c_);
+      peak = p_.power_W / rig_.n_oars * T / (0.49 * travel);
+    } else {
+      peak = rig_.n_oars == 2 ? 350.0 : 600.0;
+    }
+  }
+  A_ = std::sqrt(peak);
+  A_stroke_ = A_;
+  phase_ = Phase::kHold;
+  t_phase_ = 0.0;
+  if (p_.start_delay_s <= 0.0) StartDrive(0.0, phi_c_);  // no hold: the first catch is at t = 0
+}
+
+double SyntheticRower::EventFunction(double t, double phi) const {
+  switch (phase_) {
+    case Phase::kHold:
+      return t - p_.start_delay_s;
+    case Phase::kDrive:
+      return phi - phi_f_;
+    case Phase::kRecovery:
+      return t - (t_phase_ + T_rec_);
+  }
+  return 1.0;
+}
+
+void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* out) const {
+  SeatKinematics& k = *out;
+  k.n_oars = rig_.n_oars;
+  k.present = true;
+  double phi_dot = 0.0, F = 0.0;
+  const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);  // one sincos
+  switch (phase_) {
+    case Phase::kHold: {
+      k.x_SF = rig_.x_SF_catch;
+      k.theta = theta_c_;
+      k.x_SF_dot = k.x_ddot0 = k.x_ddot1 = 0.0;
+      k.theta_dot = k.theta_ddot0 = k.theta_ddot1 = 0.0;
+      k.blade_in_water = false;
+      break;
+    }
+    case Phase::kDrive: {
+      const double dphi = phi_f_ - phi_c_;
+      const double s = std::clamp((phi - phi_c_) / dphi, 0.0, 1.0);
+      // The force shape is floored at s = 0.02 (1.2 % of peak) so that a boat
+      // at rest can start: with F = 0 and v = 0, (S2) gives phi_dot = 0.
+      double g = 0.0, dg = 0.0;
+      ForceShape(std::max(s, kForceFloorS), &g, &dg);
+      if (s < kForceFloorS) dg = 0.0;
+      const double sqrt_F = A_stroke_ * g;
+      const SweepRate sr = SweepRateFromHandleForce(sqrt_F, v, cos_phi, sin_phi, rig_.l_i, rig_.l_b, rig_.blade);
+      phi_dot = sr.phi_dot;
+      F = sqrt_F * sqrt_F;
+      const double s_dot = phi_dot / dphi;
+      // phi_ddot = phi_ddot0 + phi_ddot1 v_dot (chain rule through (S2))
+      const double phi_ddot0 = sr.dphi_dot_dsqrtF * A_stroke_ * dg * s_dot + sr.dphi_dot_dphi * phi_dot;
+      const double phi_ddot1 = sr.dphi_dot_dv;
+      const Jet X = SmoothTrapezoid(rig_.x_SF_catch, rig_.x_SF_finish, s, 0.0, p_.s_legs, kSlideRamp,
+                                    RampEnds::kSharpStart);
+      const Jet Th = Blend(theta_c_, theta_f_, s, p_.s_trunk0, p_.s_trunk1);
+      k.x_SF = X.f;
+      k.x_SF_dot = X.df * s_dot;
+      k.x_ddot0 = X.ddf * s_dot * s_dot + X.df * phi_ddot0 / dphi;
+      k.x_ddot1 = X.df * phi_ddot1 / dphi;
+      k.theta = Th.f;
+      k.theta_dot = Th.df * s_dot;
+      k.theta_ddot0 = Th.ddf * s_dot * s_dot + Th.df * phi_ddot0 / dphi;
+      k.theta_ddot1 = Th.df * phi_ddot1 / dphi;
+      k.blade_in_water = true;
+      break;
+    }
+    case Phase::kRecovery: {
+      const double sigma = std::clamp((t - t_phase_) / T_rec_, 0.0, 1.0);
+      const Hermite h = HermiteCurve(sigma, T_rec_, rec_phi0_, rec_w0_, rec_phi1_, rec_w1_);
+      phi_dot = h.df;
+      const Jet X = SmoothTrapezoid(rig_.x_SF_finish, rig_.x_SF_catch, sigma, p_.sigma_legs, 1.0,
+                                    kSlideRamp, RampEnds::kSharpEnd);
+      const Jet Th = Blend(theta_f_, theta_c_, sigma, 0.0, p_.sigma_trunk);
+      const double inv_T = 1.0 / T_rec_;
+      k.x_SF = X.f;
+      k.x_SF_dot = X.df * inv_T;
+      k.x_ddot0 = X.ddf * inv_T * inv_T;
+      k.x_ddot1 = 0.0;
+      k.theta = Th.f;
+      k.theta_dot = Th.df * inv_T;
+      k.theta_ddot0 = Th.ddf * inv_T * inv_T;
+      k.theta_ddot1 = 0.0;
+      k.blade_in_water = false;
+      break;
+    }
+  }
+  const double alpha = k.blade_in_water ? alpha_drive_ : alpha_recovery_;
+  const double cos_alpha = k.blade_in_water ? cos_alpha_drive_ : cos_alpha_recovery_;
+  for (int i = 0; i < k.n_oars; ++i) {
+    OarState& o = k.oar[static_cast<std::size_t>(i)];
+    o.phi = phi;
+    o.phi_dot = phi_dot;
+    o.alpha = alpha;
+    o.F = F;
+    o.F_bn = F * rig_.l_i / rig_.l_b;  // (26) massless lever: F_bn l_b = F l_i
+    o.cos_phi = cos_phi;
+    o.sin_phi = sin_phi;
+    o.cos_alpha = cos_alpha;
+  }
+}
+
+void SyntheticRower::StartDrive(double t, double phi) {
+  phase_ = Phase::kDrive;
+  t_phase_ = t;
+  t_catch_ = t;
+  phi_c_ = phi;
+  phi_f_ = DegToRad(p_.finish_angle_deg);
+  A_stroke_ = A_ * std::max(0.5, 1.0 + p_.variability * normal_(rng_));
+  ++strokes_;
+}
+
+void SyntheticRower::StartRecovery(double t, double phi, double v) {
+  phase_ = Phase::kRecovery;
+  t_phase_ = t;
+  t_finish_ = t;
+  const double T_cycle = 60.0 / p_.rate_spm;
+  const double T_drive = t - t_catch_;
+  const double T_min = std::max(0.4, 0.3 * T_cycle);
+  T_rec_ = std::max(T_min, (T_cycle - T_drive) * (1.0 + p_.variability * normal_(rng_)));
+  const double catch_noise_deg = p_.variability > 0.0 ? 2.0 * (p_.variability / 0.05) * normal_(rng_) : 0.0;
+  rec_phi0_ = phi;
+  rec_w0_ = v * std::cos(phi) / rig_.l_b;  // sweep rate at the finish (F = 0 in S2)
+  rec_phi1_ = DegToRad(p_.catch_angle_deg + catch_noise_deg);
+  rec_w1_ = v * std::cos(rec_phi1_) / rig_.l_b;  // enter moving with the water
+}
+
+void SyntheticRower::OnEvent(double t, double phi, double v, double work_J) {
+  switch (phase_) {
+    case Phase::kHold:
+      work_at_catch_ = work_J;
+      StartDrive(t, phi);
+      return;
+    case Phase::kDrive:
+      StartRecovery(t, phi, v);
+      return;
+    case Phase::kRecovery: {
+      // A whole stroke (catch to catch) has been rowed: update the controller.
+      const double T_cycle = t - t_catch_;
+      const double P = (work_J - work_at_catch_) / T_cycle;
+      const double ratio = (t_finish_ - t_catch_) / T_cycle;
+      double factor = 1.0;
+      if (p_.power_W > 0.0 && P > 1.0) {
+        factor = std::cbrt(p_.power_W / P);
+      } else if (p_.drive_ratio > 0.0) {
+        factor = std::pow(ratio / p_.drive_ratio, 0.7);
+      }
+      A_ *= std::clamp(factor, 0.8, 1.25);
+      A_ = std::clamp(A_, std::sqrt(20.0), std::sqrt(4000.0));
+      last_power_W_ = P;
+      last_ratio_ = ratio;
+      work_at_catch_ = work_J;
+      StartDrive(t, phi);
+      return;
+    }
+  }
+}
+
+}  // namespace crewsim::physics
