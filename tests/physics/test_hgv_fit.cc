@@ -107,6 +107,20 @@ TEST(HgvFit, DefaultGridCoversLightestToHeaviestCrew) {
   }
 }
 
+TEST(HgvFit, LoadFreeDefaultGridCoversTheClassGrid) {
+  // Without a load the design displacement is read off the waterline length;
+  // for the default paraboloids that spans the class's crews (within 1 cm).
+  for (BoatClass b : kAllClasses) {
+    SCOPED_TRACE(BoatClassName(b));
+    const ParaboloidHull hull(DefaultParaboloidHull(b));
+    const HgvFit::Grid g = HgvFit::DefaultGrid(hull), c = HgvFit::DefaultGrid(hull, b);
+    EXPECT_LT(g.y_min, c.y_min + 0.01);
+    EXPECT_GT(g.y_max, c.y_max - 0.01);
+    EXPECT_EQ(g.psi_max, c.psi_max);
+    EXPECT_LT(HgvFit::Fit(hull, g).max_rel_residual(), 1e-2);
+  }
+}
+
 TEST(HgvFit, ClampsOutsideTheGridAndFlagsIt) {
   const ParaboloidHull hull(DefaultParaboloidHull(BoatClass::k1x));
   const HgvFit fit = HgvFit::Fit(hull, HgvFit::DefaultGrid(hull, BoatClass::k1x));

@@ -117,6 +117,23 @@ HgvFit::Grid HgvFit::DefaultGrid(const HullSurface& surface, BoatClass boat, dou
   return DefaultGrid(surface, load.lightest, load.heaviest, rho_w);
 }
 
+HgvFit::Grid HgvFit::DefaultGrid(const HullSurface& surface) {
+  constexpr double kRho = 998.2;
+  const double target = 0.95 * surface.LengthOverall();
+  // Bisection on the level heave for l_wl = target (l_wl grows as the hull sinks).
+  double lo = -surface.LengthOverall(), hi = surface.LengthOverall();
+  CREWSIM_THROW_UNLESS(surface.Compute(lo, 0.0).l_wl >= target,
+                       "HgvFit::DefaultGrid: the waterline never reaches 0.95 x LOA = ", target,
+                       " m; pass the load range explicitly");
+  for (int it = 0; it < 200 && hi - lo > 1e-10; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (surface.Compute(mid, 0.0).l_wl >= target ? lo : hi) = mid;
+  }
+  const double m_design = kRho * surface.Compute(lo, 0.0).V_imm;
+  CREWSIM_THROW_UNLESS(m_design > 0.0, "HgvFit::DefaultGrid: no displacement at 0.95 x LOA");
+  return DefaultGrid(surface, 0.55 * m_design, 1.4 * m_design, kRho);
+}
+
 HullGeometry HgvFit::Evaluate(double y_H, double psi) const {
   const double y = std::clamp(y_H, grid_.y_min, grid_.y_max);
   const double p = std::clamp(psi, grid_.psi_min, grid_.psi_max);

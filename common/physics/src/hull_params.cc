@@ -44,7 +44,7 @@ double NominalLengthOverall(BoatClass boat) {
   switch (boat) {
     case BoatClass::k1x: return 8.28;
     case BoatClass::k2x:
-    case BoatClass::k2minus: return 10.0;
+    case BoatClass::k2minus: return 10.4;  // > the 10.25 m waterline (Lazauskas)
     case BoatClass::k4x:
     case BoatClass::k4minus:
     case BoatClass::k4plus: return 12.9;

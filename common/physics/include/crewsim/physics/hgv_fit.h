@@ -45,6 +45,10 @@ class HgvFit {
                           double rho_w = 998.2);
   /// DefaultGrid for the lightest to the heaviest crew of a class (hull_params.h).
   static Grid DefaultGrid(const HullSurface& surface, BoatClass boat, double rho_w = 998.2);
+  /// DefaultGrid when the load is unknown: the design displacement is taken
+  /// where the level waterline length reaches 0.95 LengthOverall (racing
+  /// shells: Lazauskas tables), the loads from 0.55 to 1.4 times it.
+  static Grid DefaultGrid(const HullSurface& surface);
 
   /// HGV variables at (y_H, psi); outside the grid the inputs are clamped to
   /// it (check InRange to flag). No allocation, no exception.

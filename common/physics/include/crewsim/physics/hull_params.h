@@ -23,8 +23,9 @@ struct HullMassParams {
 /// Mass properties for a racing class (see HullMassParams for sources).
 HullMassParams DefaultHullMass(BoatClass boat);
 
-/// Nominal length overall, m: 1x 8.28, 2x/2- 10.0, fours 12.9, 8+ 17.6
-/// (club spec sheet, lakebrantleyrowing.org, REFERENCE.md [U]).
+/// Nominal length overall, m: 1x 8.28, fours 12.9, 8+ 17.6 (club spec sheet,
+/// lakebrantleyrowing.org, REFERENCE.md [U]); 2x/2- 10.4 [estimate], since the
+/// sheet's 10.0 m is shorter than Lazauskas's 10.25 m waterline.
 double NominalLengthOverall(BoatClass boat);
 
 /// Total floating masses (hull + rowers + coxswain) a class must carry, kg.
