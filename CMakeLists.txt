@@ -18,6 +18,7 @@ endif()
 option(CREWSIM_BUILD_TESTS "Build unit and integration tests" ON)
 option(CREWSIM_BUILD_BENCHMARKS "Build Google Benchmark executables" ON)
 option(CREWSIM_WERROR "Treat warnings as errors" OFF)
+option(CREWSIM_BUILD_TRANSPORT "Build the DDS transport (Fast DDS and Cyclone DDS backends)" ON)
 
 # Warnings apply to our own targets only (not to generated or third-party code).
 add_library(crewsim_warnings INTERFACE)

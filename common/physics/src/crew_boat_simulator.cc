@@ -32,6 +32,7 @@ void SimulationOptions::validate() const {
   util::RequireInRange(kObj, "max_time_s", max_time_s, 0.01, 36000.0, "s");
   util::RequireInRange(kObj, "output_interval_s", output_interval_s, 1e-4, 10.0, "s");
   util::RequireInRange(kObj, "rtol", rtol, 1e-10, 1e-2);
+  util::RequireInRange(kObj, "atol_scale", atol_scale, 1e-6, 1e3);
   util::RequireInRange(kObj, "initial_speed_mps", initial_speed_mps, 0.0, 8.0, "m/s");
 }
 
@@ -188,16 +189,21 @@ CrewBoatSimulator::CrewBoatSimulator(std::shared_ptr<const CrewBoatModel> model,
   m.mem = ERKStepCreate(&Impl::Rhs, 0.0, m.y, m.ctx);
   CREWSIM_THROW_UNLESS(m.mem != nullptr, "ERKStepCreate failed");
   Check(ERKStepSetUserData(m.mem, &m), "ERKStepSetUserData");
-  // Absolute tolerances per component: 1 um, 1 um/s, 1 urad, ..., 1 mJ.
+  // Absolute tolerances per component, about 1e-4 of each one's stroke-cycle
+  // amplitude: heave 10 um (+-1 cm), pitch 1 urad (+-0.01 rad), their rates
+  // 1e-4 m/s and 1e-4 rad/s, surge 1 mm and 1e-4 m/s; oar angle 10 urad,
+  // handle work 10 mJ.
   N_Vector atol = N_VClone(m.y);
   double* a = N_VGetArrayPointer(atol);
-  a[0] = a[1] = 1e-6;
-  a[2] = 1e-7;
-  a[3] = a[4] = 1e-6;
-  a[5] = 1e-6;
+  a[0] = 1e-3;
+  a[1] = 1e-5;
+  a[2] = 1e-6;
+  a[3] = a[4] = 1e-4;
+  a[5] = 1e-4;
   for (std::size_t i = 0; i < m.seats.size(); ++i) {
-    for (int j = 0; j < m.seats[i]->state_size(); ++j) a[m.offset[i] + j] = j == 0 ? 1e-6 : 1e-2;
+    for (int j = 0; j < m.seats[i]->state_size(); ++j) a[m.offset[i] + j] = j == 0 ? 1e-5 : 1e-2;
   }
+  N_VScale(options.atol_scale, atol, atol);
   Check(ERKStepSVtolerances(m.mem, options.rtol, atol), "ERKStepSVtolerances");
   N_VDestroy(atol);
   Check(ERKStepSetTableNum(m.mem, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
@@ -205,7 +211,7 @@ CrewBoatSimulator::CrewBoatSimulator(std::shared_ptr<const CrewBoatModel> model,
   // degrees cost extra right-hand-side evaluations every step.
   Check(ERKStepSetInterpolantDegree(m.mem, 3), "ERKStepSetInterpolantDegree");
   Check(ERKStepSetMaxNumSteps(m.mem, 200000), "ERKStepSetMaxNumSteps");
-  Check(ERKStepSetMaxStep(m.mem, 0.05), "ERKStepSetMaxStep");
+  Check(ERKStepSetMaxStep(m.mem, 0.2), "ERKStepSetMaxStep");
   int n_roots = 1;
   for (std::size_t i = 0; i < m.seats.size(); ++i) {
     if (m.seats[i]->has_events()) {

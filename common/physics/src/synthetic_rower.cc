@@ -15,8 +15,6 @@ namespace {
 constexpr double kShapeM = 2.25;
 constexpr double kShapeQ = 1.25;
 constexpr double kForceFloorS = 0.02;
-// Fraction of the slide spent accelerating (and decelerating) the seat.
-constexpr double kSlideRamp = 0.3;
 
 double ShapeRaw(double s) {
   return (1.0 - std::pow(1.0 - s, kShapeM)) * std::pow(1.0 - s, kShapeQ);
@@ -63,9 +61,6 @@ void SyntheticRowerParams::validate() const {
   util::RequireInRange(kObj, "trunk_finish_deg", trunk_finish_deg, -10.0, 45.0, "deg");
   util::RequireInRange(kObj, "alpha_drive_deg", alpha_drive_deg, -5.0, 15.0, "deg");
   util::RequireInRange(kObj, "alpha_recovery_deg", alpha_recovery_deg, -15.0, 5.0, "deg");
-  util::RequireInRange(kObj, "s_legs", s_legs, 0.2, 1.0);
-  util::RequireInRange(kObj, "s_trunk0", s_trunk0, 0.0, 0.8);
-  util::RequireInRange(kObj, "s_trunk1", s_trunk1, s_trunk0 + 0.1, 1.0);
   util::RequireInRange(kObj, "sigma_trunk", sigma_trunk, 0.1, 1.0);
   util::RequireInRange(kObj, "sigma_legs", sigma_legs, 0.0, 0.9);
   util::RequireInRange(kObj, "variability", variability, 0.0, 0.3);
@@ -174,9 +169,11 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
       // phi_ddot = phi_ddot0 + phi_ddot1 v_dot (chain rule through (S2))
       const double phi_ddot0 = sr.dphi_dot_dsqrtF * A_stroke_ * dg * s_dot + sr.dphi_dot_dphi * phi_dot;
       const double phi_ddot1 = sr.dphi_dot_dv;
-      const Jet X = SmoothTrapezoid(rig_.x_SF_catch, rig_.x_SF_finish, s, 0.0, p_.s_legs, kSlideRamp,
-                                    RampEnds::kSharpStart);
-      const Jet Th = Blend(theta_c_, theta_f_, s, p_.s_trunk0, p_.s_trunk1);
+      // Legs lead (early warp: the seat turns round at the catch and comes
+      // to rest at the finish), the trunk follows (late warp: it leaves the
+      // catch gently and swings through into the finish).
+      const Jet X = CosineBlend(rig_.x_SF_catch, rig_.x_SF_finish, s, Warp::kEarly);
+      const Jet Th = CosineBlend(theta_c_, theta_f_, s, Warp::kLate);
       k.x_SF = X.f;
       k.x_SF_dot = X.df * s_dot;
       k.x_ddot0 = X.ddf * s_dot * s_dot + X.df * phi_ddot0 / dphi;
@@ -192,9 +189,17 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
       const double sigma = std::clamp((t - t_phase_) / T_rec_, 0.0, 1.0);
       const Hermite h = HermiteCurve(sigma, T_rec_, rec_phi0_, rec_w0_, rec_phi1_, rec_w1_);
       phi_dot = h.df;
-      const Jet X = SmoothTrapezoid(rig_.x_SF_finish, rig_.x_SF_catch, sigma, p_.sigma_legs, 1.0,
-                                    kSlideRamp, RampEnds::kSharpEnd);
-      const Jet Th = Blend(theta_f_, theta_c_, sigma, 0.0, p_.sigma_trunk);
+      // Hands and trunk away first (early warp over [0, sigma_trunk]), then
+      // the slide (late warp over [sigma_legs, 1], turning round at the catch).
+      const double inv_t = 1.0 / p_.sigma_trunk, inv_l = 1.0 / (1.0 - p_.sigma_legs);
+      Jet X = CosineBlend(rig_.x_SF_finish, rig_.x_SF_catch, (sigma - p_.sigma_legs) * inv_l, Warp::kLate);
+      Jet Th = CosineBlend(theta_f_, theta_c_, sigma * inv_t, Warp::kEarly);
+      X.df *= inv_l;
+      X.ddf *= inv_l * inv_l;
+      if (sigma < p_.sigma_legs) X.df = X.ddf = 0.0;
+      Th.df *= inv_t;
+      Th.ddf *= inv_t * inv_t;
+      if (sigma > p_.sigma_trunk) Th.df = Th.ddf = 0.0;
       const double inv_T = 1.0 / T_rec_;
       k.x_SF = X.f;
       k.x_SF_dot = X.df * inv_T;
@@ -242,10 +247,14 @@ void SyntheticRower::StartRecovery(double t, double phi, double v) {
   const double T_min = std::max(0.4, 0.3 * T_cycle);
   T_rec_ = std::max(T_min, (T_cycle - T_drive) * (1.0 + p_.variability * normal_(rng_)));
   const double catch_noise_deg = p_.variability > 0.0 ? 2.0 * (p_.variability / 0.05) * normal_(rng_) : 0.0;
+  // The hands turn round at the finish and at the catch: the oar rests at
+  // both ends of its recovery path (the sweep rate jumps there; the arms are
+  // massless, so no body is jerked, and the integrator restarts at events).
+  (void)v;
   rec_phi0_ = phi;
-  rec_w0_ = v * std::cos(phi) / rig_.l_b;  // sweep rate at the finish (F = 0 in S2)
+  rec_w0_ = 0.0;
   rec_phi1_ = DegToRad(p_.catch_angle_deg + catch_noise_deg);
-  rec_w1_ = v * std::cos(rec_phi1_) / rig_.l_b;  // enter moving with the water
+  rec_w1_ = 0.0;
 }
 
 void SyntheticRower::OnEvent(double t, double phi, double v, double work_J) {

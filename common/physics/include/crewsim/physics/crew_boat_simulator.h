@@ -27,6 +27,7 @@ struct SimulationOptions {
   double output_interval_s = 0.01;   ///< sample period, s
   bool compute_loads = true;         ///< inverse dynamics per sample (P, Q, T, moments)
   double rtol = 1e-4;                ///< relative tolerance
+  double atol_scale = 1.0;           ///< multiplies every absolute tolerance (convergence studies)
   double initial_speed_mps = 0.0;    ///< 0: a standing start
   void validate() const;
 };

@@ -1,19 +1,21 @@
 // A closed-loop synthetic rower: stroke kinematics and handle force over the
 // stroke cycle, driven through the water by a blade-slip law (blade_slip.h).
+// (Body profiles: half-cosine blends with warped progress, smooth_step.h.)
 //
 // Beyond the paper, which prescribes measured forces, this rower lets the
 // water push back: during the drive the handle force is a published-shape
 // profile of the drive progress s = (phi - phi_c)/(phi_f - phi_c), and the
 // oar's sweep rate follows from (S2), so a faster boat gives the blade less
 // grip and power maps to speed as on water. The body follows the oar:
-//   drive (s from the oar angle): legs over s in [0, s_legs], trunk swing over
-//     [s_trunk0, s_trunk1], arms (massless) take up the rest (Kleshnev 2010,
-//     "temporal structure": legs first, trunk, arms last);
+//   drive (s from the oar angle): the slide leads and the trunk swing follows
+//     over the whole drive, the arms (massless) take up the rest (Kleshnev
+//     2010, "temporal structure": legs first, trunk, arms last);
 //   recovery (sigma = time since finish / recovery time): the reverse order,
-//     arms and trunk first over [0, sigma_trunk], the slide over
-//     [sigma_legs, 1], the oar back along a cubic Hermite curve.
-// Every transition is a quintic smootherstep, so seat and trunk position,
-// velocity and acceleration are continuous at catch and finish.
+//     trunk first over [0, sigma_trunk], the slide over [sigma_legs, 1], the
+//     oar back along a cubic Hermite curve.
+// The profiles are smooth inside each phase; the seat turns round at the catch
+// (zero rate, finite acceleration, as the rower's mass reverses), and the
+// integrator restarts at every catch and finish, so no step sees a kink.
 //
 // Handle force profile, per oar: F = (A g(s))^2 with
 //   g(s) = (1 - (1-s)^m) (1-s)^q / g_max,  m = 2.25, q = 1.25,
@@ -52,8 +54,7 @@ struct SyntheticRowerParams {
   double trunk_finish_deg = 20.0;  ///< layback from vertical at the finish
   double alpha_drive_deg = 4.0;    ///< oar vertical angle with the blade buried
   double alpha_recovery_deg = -2.0;  ///< blade clear of the water
-  double s_legs = 0.75, s_trunk0 = 0.15, s_trunk1 = 0.90;  ///< drive sequencing
-  double sigma_trunk = 0.45, sigma_legs = 0.30;            ///< recovery sequencing
+  double sigma_trunk = 0.45, sigma_legs = 0.20;  ///< recovery sequencing (fractions)
   double variability = 0.0;        ///< relative std of A and recovery time; catch angle std = 2 deg x this/0.05
   double start_delay_s = 0.0;      ///< hold at the catch until this time (rhythm offset)
   std::uint64_t seed = 1;          ///< random stream for variability

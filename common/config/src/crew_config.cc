@@ -1,0 +1,164 @@
+#include "crewsim/config/crew_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+#include "crewsim/util/check.h"
+
+namespace crewsim::config {
+namespace {
+
+using util::StrCat;
+
+void CheckKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& where) {
+  for (const auto& kv : node) {
+    const auto key = kv.first.as<std::string>();
+    if (allowed.count(key) == 0) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw Error(StrCat(where, ": unknown key '", key, "' (expected one of: ", list, ")"));
+    }
+  }
+}
+
+double Number(const YAML::Node& node, const std::string& key, const std::string& where) {
+  try {
+    return node[key].as<double>();
+  } catch (const YAML::Exception&) {
+    throw Error(StrCat(where, ": '", key, "' must be a number, got '", node[key].Scalar(), "'"));
+  }
+}
+
+void ReadOverrides(const YAML::Node& node, const std::string& where, SyntheticOverrides* o) {
+  auto opt = [&](const char* key, std::optional<double>* field) {
+    if (node[key]) *field = Number(node, key, where);
+  };
+  opt("rate_spm", &o->rate_spm);
+  opt("power_W", &o->power_W);
+  opt("peak_force_N", &o->peak_force_N);
+  opt("drive_ratio", &o->drive_ratio);
+  opt("catch_angle_deg", &o->catch_angle_deg);
+  opt("finish_angle_deg", &o->finish_angle_deg);
+  opt("variability", &o->variability);
+  opt("start_delay_s", &o->start_delay_s);
+}
+
+const std::set<std::string> kOverrideKeys = {"rate_spm",        "power_W",          "peak_force_N",
+                                             "drive_ratio",     "catch_angle_deg",  "finish_angle_deg",
+                                             "variability",     "start_delay_s"};
+
+std::set<std::string> With(std::set<std::string> a, const std::set<std::string>& b) {
+  a.insert(b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+void SyntheticOverrides::ApplyTo(physics::SyntheticRowerParams* p) const {
+  if (rate_spm) p->rate_spm = *rate_spm;
+  if (power_W) p->power_W = *power_W;
+  if (peak_force_N) p->peak_force_N = *peak_force_N;
+  if (drive_ratio) p->drive_ratio = *drive_ratio;
+  if (catch_angle_deg) p->catch_angle_deg = *catch_angle_deg;
+  if (finish_angle_deg) p->finish_angle_deg = *finish_angle_deg;
+  if (variability) p->variability = *variability;
+  if (start_delay_s) p->start_delay_s = *start_delay_s;
+}
+
+SyntheticOverrides SyntheticOverrides::Over(const SyntheticOverrides& base) const {
+  SyntheticOverrides r = base;
+  auto take = [](const std::optional<double>& mine, std::optional<double>* out) {
+    if (mine) *out = mine;
+  };
+  take(rate_spm, &r.rate_spm);
+  take(power_W, &r.power_W);
+  take(peak_force_N, &r.peak_force_N);
+  take(drive_ratio, &r.drive_ratio);
+  take(catch_angle_deg, &r.catch_angle_deg);
+  take(finish_angle_deg, &r.finish_angle_deg);
+  take(variability, &r.variability);
+  take(start_delay_s, &r.start_delay_s);
+  return r;
+}
+
+CrewConfig LoadCrewConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw Error(StrCat("crew file ", path, ": cannot be opened"));
+  } catch (const YAML::ParserException& e) {
+    throw Error(StrCat("crew file ", path, ": YAML error at line ", e.mark.line + 1, ": ", e.msg));
+  }
+  const std::string where = StrCat("crew file ", path);
+  CREWSIM_THROW_UNLESS(root.IsMap(), where, ": expected a mapping with 'boat' and 'seats'");
+  CheckKeys(root, With({"boat", "cox_mass_kg", "hull_stl", "seats"}, kOverrideKeys), where);
+  CREWSIM_THROW_UNLESS(root["boat"], where, ": missing 'boat' (1x, 2x, 4x, 2-, 4-, 4+, 8+)");
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  auto resolve = [&](const std::string& p) {
+    const std::filesystem::path f(p);
+    return (f.is_absolute() ? f : folder / f).lexically_normal().string();
+  };
+
+  CrewConfig c;
+  try {
+    c.boat = physics::ParseBoatClass(root["boat"].as<std::string>());
+  } catch (const Error& e) {
+    throw Error(StrCat(where, ": ", e.what()));
+  }
+  if (root["cox_mass_kg"]) c.cox_mass_kg = Number(root, "cox_mass_kg", where);
+  if (root["hull_stl"]) c.hull_stl = resolve(root["hull_stl"].as<std::string>());
+  ReadOverrides(root, where, &c.defaults);
+
+  const YAML::Node seats = root["seats"];
+  CREWSIM_THROW_UNLESS(seats && seats.IsSequence(), where, ": 'seats' must be a list, bow seat first");
+  const int n = physics::SeatCount(c.boat);
+  CREWSIM_THROW_UNLESS(static_cast<int>(seats.size()) == n, where, ": a ", physics::BoatClassName(c.boat),
+                       " has ", n, " seats but 'seats' lists ", seats.size());
+  const std::set<std::string> seat_keys =
+      With({"name", "height_m", "mass_kg", "source", "rig_file"}, kOverrideKeys);
+  for (std::size_t i = 0; i < seats.size(); ++i) {
+    const YAML::Node s = seats[i];
+    const std::string sw = StrCat(where, ", seat ", i + 1);
+    CREWSIM_THROW_UNLESS(s.IsMap(), sw, ": expected a mapping");
+    CheckKeys(s, seat_keys, sw);
+    SeatConfig seat;
+    seat.name = s["name"] ? s["name"].as<std::string>() : StrCat("seat ", i + 1);
+    if (s["height_m"]) seat.height_m = Number(s, "height_m", sw);
+    if (s["mass_kg"]) seat.mass_kg = Number(s, "mass_kg", sw);
+    util::RequireInRange(sw, "height_m", seat.height_m, 1.4, 2.2, "m");
+    util::RequireInRange(sw, "mass_kg", seat.mass_kg, 40.0, 150.0, "kg");
+    const std::string source = s["source"] ? s["source"].as<std::string>() : "synthetic";
+    if (source == "synthetic") {
+      seat.source = SeatSourceKind::kSynthetic;
+    } else if (source == "rig") {
+      seat.source = SeatSourceKind::kRig;
+      CREWSIM_THROW_UNLESS(s["rig_file"], sw, ": source 'rig' needs 'rig_file'");
+      seat.rig_file = resolve(s["rig_file"].as<std::string>());
+    } else {
+      throw Error(StrCat(sw, ": source '", source, "' is not 'synthetic' or 'rig'"));
+    }
+    ReadOverrides(s, sw, &seat.synthetic);
+    c.seats.push_back(seat);
+  }
+  return c;
+}
+
+CrewConfig DefaultCrew(physics::BoatClass boat) {
+  CrewConfig c;
+  c.boat = boat;
+  const int n = physics::SeatCount(boat);
+  for (int i = 0; i < n; ++i) {
+    SeatConfig s;
+    s.name = util::StrCat("seat ", i + 1);
+    s.height_m = 1.88;
+    s.mass_kg = 86.0;
+    s.synthetic.variability = 0.02;
+    c.seats.push_back(s);
+  }
+  return c;
+}
+
+}  // namespace crewsim::config

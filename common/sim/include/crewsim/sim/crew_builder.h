@@ -1,0 +1,31 @@
+// From a crew description to the physics inputs: the boat model and one seat
+// source per seat (synthetic rower or recorded rig file).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "crewsim/config/crew_config.h"
+#include "crewsim/physics/crew_boat_model.h"
+#include "crewsim/physics/seat_source.h"
+
+namespace crewsim::sim {
+
+struct CrewInputs {
+  std::shared_ptr<const physics::CrewBoatModel> model;
+  std::vector<std::unique_ptr<physics::SeatSource>> seats;
+  std::vector<std::string> seat_kind;  ///< "synthetic" or "rig" per seat
+};
+
+/// Synthetic parameters of one seat: class defaults (sweep angles for sweep
+/// boats), then the crew file's defaults, then the seat's own, then `flags`
+/// (the command line wins). Each seat gets its own random stream.
+physics::SyntheticRowerParams SeatSyntheticParams(const config::CrewConfig& crew, int seat,
+                                                  const config::SyntheticOverrides& flags);
+
+/// The rig geometry a synthetic rower of seat `i` rows with.
+physics::SyntheticRowerRig SeatSyntheticRig(const physics::SeatModel& seat);
+
+CrewInputs BuildCrewInputs(const config::CrewConfig& crew, const config::SyntheticOverrides& flags);
+
+}  // namespace crewsim::sim

@@ -1,0 +1,65 @@
+#include "crewsim/sim/crew_builder.h"
+
+#include "crewsim/config/rig_file.h"
+#include "crewsim/physics/pdd.h"
+#include "crewsim/physics/recorded_seat.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::sim {
+
+physics::SyntheticRowerParams SeatSyntheticParams(const config::CrewConfig& crew, int seat,
+                                                  const config::SyntheticOverrides& flags) {
+  physics::SyntheticRowerParams p;
+  if (!physics::IsSculling(crew.boat)) {
+    // Sweep arcs are shorter: about -50 to +33 deg (REFERENCE.md [U]).
+    p.catch_angle_deg = -50.0;
+    p.finish_angle_deg = 33.0;
+  }
+  const auto& s = crew.seats.at(static_cast<std::size_t>(seat));
+  flags.Over(s.synthetic.Over(crew.defaults)).ApplyTo(&p);
+  p.seed = 0x5eed0000ULL + static_cast<std::uint64_t>(seat);
+  p.validate();
+  return p;
+}
+
+physics::SyntheticRowerRig SeatSyntheticRig(const physics::SeatModel& seat) {
+  physics::SyntheticRowerRig rig;
+  rig.l_i = seat.rig.oar.l_i;
+  rig.l_b = seat.rig.oar.l_b();
+  rig.n_oars = seat.rig.n_oars;
+  rig.x_SF_catch = seat.rig.x_SF_catch;
+  rig.x_SF_finish = seat.rig.x_SF_finish;
+  rig.blade = seat.rig.blade;
+  return rig;
+}
+
+CrewInputs BuildCrewInputs(const config::CrewConfig& crew, const config::SyntheticOverrides& flags) {
+  std::vector<physics::RowerSpec> rowers;
+  for (const auto& s : crew.seats) rowers.push_back({s.height_m, s.mass_kg});
+  physics::CrewBoatBuildOptions opt;
+  opt.cox_mass_kg = crew.cox_mass_kg;
+  opt.hull_stl_path = crew.hull_stl;
+  CrewInputs in;
+  in.model = physics::BuildCrewBoatModel(crew.boat, rowers, opt);
+  const physics::PddParams pdd = physics::MakePdd(physics::PddFlywheel::kConcept2, 5);
+  for (int i = 0; i < in.model->seat_count(); ++i) {
+    const auto& seat_cfg = crew.seats[static_cast<std::size_t>(i)];
+    const auto& seat = in.model->seats[static_cast<std::size_t>(i)];
+    if (seat_cfg.source == config::SeatSourceKind::kRig) {
+      config::RigFile rig = config::LoadRigFile(seat_cfg.rig_file, pdd);
+      CREWSIM_THROW_UNLESS(rig.n_oars == seat.rig.n_oars, "rig file ", seat_cfg.rig_file, " has ", rig.n_oars,
+                           " oar(s) but seat ", i + 1, " of a ", physics::BoatClassName(crew.boat), " rows ",
+                           seat.rig.n_oars);
+      in.seats.push_back(std::make_unique<physics::RecordedSeat>(std::move(rig.samples), rig.n_oars,
+                                                                 seat.rig.oar.l_i, seat.rig.oar.l_b()));
+      in.seat_kind.push_back("rig");
+    } else {
+      physics::SyntheticRower rower(SeatSyntheticParams(crew, i, flags), SeatSyntheticRig(seat));
+      in.seats.push_back(std::make_unique<physics::SyntheticSeat>(rower));
+      in.seat_kind.push_back("synthetic");
+    }
+  }
+  return in;
+}
+
+}  // namespace crewsim::sim

@@ -1,0 +1,8 @@
+// crewsim subcommands. Each returns a process exit code (cli_args.h).
+#pragma once
+
+namespace crewsim::cli {
+
+int RunSimulateCommand(int argc, char** argv);  ///< argv[0] is "simulate"
+
+}  // namespace crewsim::cli
