@@ -46,6 +46,15 @@ struct CrewBoatSimulator::Impl {
   CrewDynamicsResult dyn;
   int n = 0;
   double rest_height = 0.0;
+  // Run state (AdvanceTo may be called many times).
+  double t_now = 0.0;
+  long k_out = 1;
+  bool started = false, done = false;
+  long steps_before = 0, rhs_before = 0, fails_before = 0;  // counters reset on ReInit
+  SimulationStats stats;
+  BoatSample sample;
+  std::vector<int> found;
+  void Counters(long* steps, long* rhs, long* fails) const;
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
   N_Vector dky = nullptr;  // scratch for dense-output derivatives
@@ -238,65 +247,84 @@ const SeatSource& CrewBoatSimulator::seat(int i) const {
 }
 double CrewBoatSimulator::rest_height() const { return impl_->rest_height; }
 
-SimulationStats CrewBoatSimulator::Run(const SampleCallback& on_sample) {
+void CrewBoatSimulator::Impl::Counters(long* steps, long* rhs, long* fails) const {
+  long nst = 0, nfe = 0, netf = 0;
+  ERKStepGetNumSteps(mem, &nst);
+  ERKStepGetNumRhsEvals(mem, &nfe);
+  ERKStepGetNumErrTestFails(mem, &netf);
+  *steps = steps_before + nst;
+  *rhs = rhs_before + nfe;
+  *fails = fails_before + netf;
+}
+
+bool CrewBoatSimulator::AdvanceTo(double t_stop, const SampleCallback& on_sample) {
   Impl& m = *impl_;
-  SimulationStats stats;
-  BoatSample sample;
-  sample.seats.reserve(m.seats.size());
+  if (m.done) return false;
   double* s = N_VGetArrayPointer(m.y);
-  double t = 0.0;
-  long steps_before = 0, rhs_before = 0, fails_before = 0;  // counters reset on re-initialisation
-  auto counters = [&](long* steps, long* rhs, long* fails) {
-    long nst = 0, nfe = 0, netf = 0;
-    ERKStepGetNumSteps(m.mem, &nst);
-    ERKStepGetNumRhsEvals(m.mem, &nfe);
-    ERKStepGetNumErrTestFails(m.mem, &netf);
-    *steps = steps_before + nst;
-    *rhs = rhs_before + nfe;
-    *fails = fails_before + netf;
-  };
-  m.Fill(t, s, false, &sample);
-  if (on_sample) on_sample(sample);
-  std::vector<int> found(m.event_seat.size() + 1, 0);
-  long k_out = 1;
-  double t_out = m.options.output_interval_s;
-  while (true) {
-    const double t_target = std::min(t_out, m.options.max_time_s);
-    const int flag = ERKStepEvolve(m.mem, t_target, m.y, &t, ARK_NORMAL);
+  if (!m.started) {
+    m.started = true;
+    m.sample.seats.reserve(m.seats.size());
+    m.found.assign(m.event_seat.size() + 1, 0);
+    m.Fill(m.t_now, s, false, &m.sample);
+    if (on_sample) on_sample(m.sample);
+  }
+  t_stop = std::min(t_stop, m.options.max_time_s);
+  if (m.options.live && t_stop > m.t_now) Check(ERKStepSetStopTime(m.mem, t_stop), "ERKStepSetStopTime");
+  while (m.t_now < t_stop) {
+    const double t_out = static_cast<double>(m.k_out) * m.options.output_interval_s;
+    const double t_target = std::min(t_out, t_stop);
+    const int flag = ERKStepEvolve(m.mem, t_target, m.y, &m.t_now, ARK_NORMAL);
     Check(flag, "ERKStepEvolve");
     if (flag == ARK_ROOT_RETURN) {
-      Check(ERKStepGetRootInfo(m.mem, found.data()), "ERKStepGetRootInfo");
-      if (found.back() != 0) {  // the finish line
-        stats.finished = true;
-        m.Fill(t, s, true, &sample);
-        if (on_sample) on_sample(sample);
+      Check(ERKStepGetRootInfo(m.mem, m.found.data()), "ERKStepGetRootInfo");
+      if (m.found.back() != 0) {  // the finish line
+        m.stats.finished = true;
+        m.done = true;
+        m.Fill(m.t_now, s, true, &m.sample);
+        if (on_sample) on_sample(m.sample);
         break;
       }
       const double v = m.Hull(s).v();
-      for (std::size_t r = 0; r + 1 < found.size(); ++r) {
-        if (found[r] == 0) continue;
+      for (std::size_t r = 0; r + 1 < m.found.size(); ++r) {
+        if (m.found[r] == 0) continue;
         const auto i = static_cast<std::size_t>(m.event_seat[r]);
-        m.seats[i]->OnEvent(t, s + m.offset[i], v);
-        ++stats.events;
+        m.seats[i]->OnEvent(m.t_now, s + m.offset[i], v);
+        ++m.stats.events;
       }
+      // The right-hand side changed at the root: restart there, keeping the
+      // step size that was working.
       double h_last = 0.0;
       ERKStepGetLastStep(m.mem, &h_last);
-      counters(&steps_before, &rhs_before, &fails_before);
-      Check(ERKStepReInit(m.mem, &Impl::Rhs, t, m.y), "ERKStepReInit");
+      m.Counters(&m.steps_before, &m.rhs_before, &m.fails_before);
+      Check(ERKStepReInit(m.mem, &Impl::Rhs, m.t_now, m.y), "ERKStepReInit");
       if (h_last > 0.0) Check(ERKStepSetInitStep(m.mem, h_last), "ERKStepSetInitStep");
+      if (m.options.live) Check(ERKStepSetStopTime(m.mem, t_stop), "ERKStepSetStopTime");
       continue;
     }
-    m.Fill(t, s, true, &sample);
-    if (!m.model->hgv->InRange(s[1], s[2])) ++stats.hgv_out_of_range;
-    if (on_sample) on_sample(sample);
-    if (t >= m.options.max_time_s) break;
-    ++k_out;
-    t_out = static_cast<double>(k_out) * m.options.output_interval_s;
+    if (m.t_now >= t_out - 1e-12) {  // an output time (not just the stop time)
+      m.Fill(m.t_now, s, true, &m.sample);
+      if (!m.model->hgv->InRange(s[1], s[2])) ++m.stats.hgv_out_of_range;
+      if (on_sample) on_sample(m.sample);
+      ++m.k_out;
+    }
+    if (m.t_now >= m.options.max_time_s) {
+      m.done = true;
+      break;
+    }
   }
-  counters(&stats.steps, &stats.rhs_evals, &stats.error_test_fails);
-  stats.t_end = t;
-  stats.distance = s[0];
-  return stats;
+  m.Counters(&m.stats.steps, &m.stats.rhs_evals, &m.stats.error_test_fails);
+  m.stats.t_end = m.t_now;
+  m.stats.distance = s[0];
+  return !m.done;
 }
+
+SimulationStats CrewBoatSimulator::Run(const SampleCallback& on_sample) {
+  AdvanceTo(impl_->options.max_time_s, on_sample);
+  return impl_->stats;
+}
+
+const SimulationStats& CrewBoatSimulator::stats() const { return impl_->stats; }
+const BoatSample& CrewBoatSimulator::last_sample() const { return impl_->sample; }
+double CrewBoatSimulator::time() const { return impl_->t_now; }
 
 }  // namespace crewsim::physics

@@ -32,6 +32,24 @@ Cubic CatmullRom(double t0, double y0, double t1, double y1, double t2, double y
 
 }  // namespace
 
+std::string CheckRigSample(const RigSample& s, int n_oars, double t_prev) {
+  if (!std::isfinite(s.t)) return "time is not finite";
+  if (!(s.t > t_prev)) return util::StrCat("time ", s.t, " s does not increase (previous ", t_prev, " s)");
+  try {
+    util::RequireInRange("sample", "x_SF", s.x_SF, 0.0, 1.6, "m");
+    if (!std::isnan(s.theta)) util::RequireInRange("sample", "theta", s.theta, 0.2, 2.9, "rad");
+    for (int j = 0; j < n_oars; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      util::RequireInRange("sample", util::StrCat("phi[", j, "]"), s.phi[k], -1.6, 1.6, "rad");
+      util::RequireInRange("sample", util::StrCat("alpha[", j, "]"), s.alpha[k], -0.6, 0.6, "rad");
+      util::RequireInRange("sample", util::StrCat("F[", j, "]"), s.F[k], -200.0, 3000.0, "N");
+    }
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return {};
+}
+
 RecordedSeat::RecordedSeat(std::vector<RigSample> samples, int n_oars, double l_i, double l_b)
     : samples_(std::move(samples)), n_oars_(n_oars), l_i_(l_i), l_b_(l_b) {
   CREWSIM_THROW_UNLESS(n_oars == 1 || n_oars == 2, "RecordedSeat: n_oars = ", n_oars,
@@ -39,26 +57,60 @@ RecordedSeat::RecordedSeat(std::vector<RigSample> samples, int n_oars, double l_
   CREWSIM_THROW_UNLESS(samples_.size() >= 4, "RecordedSeat needs at least 4 samples, got ",
                        samples_.size());
   for (std::size_t i = 0; i < samples_.size(); ++i) {
-    const RigSample& s = samples_[i];
-    const std::string where = util::StrCat("rig sample ", i, " (t = ", s.t, " s)");
-    CREWSIM_THROW_UNLESS(std::isfinite(s.t), where, ": time is not finite");
-    CREWSIM_THROW_UNLESS(i == 0 || s.t > samples_[i - 1].t, where,
-                         ": time does not increase (previous t = ", samples_[i - 1].t, ")");
-    util::RequireInRange(where, "x_SF", s.x_SF, 0.0, 1.6, "m");
-    if (!std::isnan(s.theta)) util::RequireInRange(where, "theta", s.theta, 0.2, 2.9, "rad");
-    for (int j = 0; j < n_oars; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      util::RequireInRange(where, "phi", s.phi[k], -1.6, 1.6, "rad");
-      util::RequireInRange(where, "alpha", s.alpha[k], -0.6, 0.6, "rad");
-      util::RequireInRange(where, "F", s.F[k], -200.0, 3000.0, "N");
-    }
+    const std::string why = CheckRigSample(samples_[i], n_oars, i == 0 ? -HUGE_VAL : samples_[i - 1].t);
+    CREWSIM_THROW_UNLESS(why.empty(), "rig sample ", i, " (t = ", samples_[i].t, " s): ", why);
   }
+}
+
+RecordedSeat::RecordedSeat(int n_oars, double l_i, double l_b, const LiveSeatOptions& live)
+    : n_oars_(n_oars), l_i_(l_i), l_b_(l_b), live_(true), live_opt_(live) {
+  CREWSIM_THROW_UNLESS(n_oars == 1 || n_oars == 2, "RecordedSeat: n_oars = ", n_oars,
+                       ": must be 1 or 2");
+  util::RequireInRange("LiveSeatOptions", "timeout_s", live.timeout_s, 0.01, 10.0, "s");
+  util::RequireInRange("LiveSeatOptions", "keep_s", live.keep_s, 0.1, 60.0, "s");
+  samples_.reserve(4096);
+}
+
+bool RecordedSeat::Push(const RigSample& s, std::string* why) {
+  const std::string err = CheckRigSample(s, n_oars_, samples_.empty() ? -HUGE_VAL : samples_.back().t);
+  if (!err.empty()) {
+    if (why != nullptr) *why = err;
+    return false;
+  }
+  // Drop history older than keep_s (in blocks, so the cost is amortised and
+  // the reserved capacity is reused).
+  if (samples_.size() >= 64 && samples_[32].t < s.t - live_opt_.keep_s) {
+    samples_.erase(samples_.begin(), samples_.begin() + 32);
+    cursor_ = 0;
+  }
+  samples_.push_back(s);
+  return true;
+}
+
+bool RecordedSeat::PresentAt(double t) const {
+  return !samples_.empty() && t - samples_.back().t <= live_opt_.timeout_s && t >= samples_.front().t - 1e-9;
 }
 
 void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKinematics* out) const {
   SeatKinematics& k = *out;
   k.n_oars = n_oars_;
   const std::size_t n = samples_.size();
+  if (n < 2) {  // live seat that has not (yet) reported: passive, idle posture
+    k.x_SF = n == 1 ? samples_[0].x_SF : live_opt_.x_SF_idle;
+    k.theta = kPi / 2;
+    k.x_SF_dot = k.x_ddot0 = k.x_ddot1 = 0.0;
+    k.theta_dot = k.theta_ddot0 = k.theta_ddot1 = 0.0;
+    k.blade_in_water = false;
+    k.present = false;
+    for (int j = 0; j < n_oars_; ++j) {
+      OarState& o = k.oar[static_cast<std::size_t>(j)];
+      o = OarState{};
+      if (n == 1) o.phi = samples_[0].phi[static_cast<std::size_t>(j)];
+      o.cos_phi = std::cos(o.phi);
+      o.sin_phi = std::sin(o.phi);
+    }
+    return;
+  }
   const double tc = std::clamp(t, samples_.front().t, samples_.back().t);
   // Find interval [i, i+1] containing tc, starting from the cursor.
   std::size_t i = std::min(cursor_, n - 2);
@@ -94,7 +146,7 @@ void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKin
   }
   k.theta_ddot1 = 0.0;
   k.blade_in_water = false;
-  k.present = !outside;
+  k.present = live_ ? PresentAt(t) : !outside;
   for (int j = 0; j < n_oars_; ++j) {
     const auto q = static_cast<std::size_t>(j);
     OarState& o = k.oar[q];

@@ -29,6 +29,9 @@ struct SimulationOptions {
   double rtol = 1e-4;                ///< relative tolerance
   double atol_scale = 1.0;           ///< multiplies every absolute tolerance (convergence studies)
   double initial_speed_mps = 0.0;    ///< 0: a standing start
+  /// Live inputs (rig samples arriving while the boat moves): the integrator
+  /// never evaluates the right-hand side beyond the time it is advanced to.
+  bool live = false;
   void validate() const;
 };
 
@@ -75,6 +78,14 @@ class CrewBoatSimulator {
   /// Runs to the finish (or max time), calling `on_sample` every output
   /// interval and once at the finish. Throws crewsim::Error on solver failure.
   SimulationStats Run(const SampleCallback& on_sample);
+
+  /// Integrates up to t_stop (s), calling `on_sample` at each output time
+  /// passed. Returns false once the finish line or max_time_s is reached.
+  /// With options.live the right-hand side is never evaluated past t_stop.
+  bool AdvanceTo(double t_stop, const SampleCallback& on_sample);
+  double time() const;
+  const SimulationStats& stats() const;
+  const BoatSample& last_sample() const;
 
   const CrewBoatModel& model() const;
   const SeatSource& seat(int i) const;

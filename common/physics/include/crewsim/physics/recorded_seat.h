@@ -5,15 +5,17 @@
 // The blade force is the massless-lever image of F (26): F_bn = F l_i / l_b;
 // the water does not push back (no blade slip, as in the paper).
 //
-// Between samples, every signal is a Catmull-Rom cubic in time (C1), whose
-// derivative gives the rates; the seat and trunk accelerations are the
-// derivative of those (piecewise linear), so the right-hand side stays
-// continuous. Offline this is a centred interpolation; a live integrator uses
-// the same class on its jitter buffer with a delay of one sample.
+// Between samples, every signal is a Catmull-Rom cubic in time (C1) whose
+// derivatives give the rates and accelerations (the accelerations jump at
+// sample times; the adaptive step control resolves that). The force is
+// linear between samples, so it never overshoots. Offline this is a centred
+// interpolation; the live integrator uses the same class on its jitter
+// buffer, a delay behind the newest sample (docs/architecture.md).
 #pragma once
 
 #include <array>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "crewsim/physics/seat_source.h"
@@ -32,19 +34,44 @@ struct RigSample {
   std::array<double, kMaxOarsPerSeat> F{0.0, 0.0};      ///< handle force, N
 };
 
+/// Checks one sample (finite, ranges; time after `t_prev`). Returns an empty
+/// string when valid, else what is wrong, naming the field and value.
+std::string CheckRigSample(const RigSample& s, int n_oars, double t_prev);
+
+/// Live use: samples arrive while the boat moves (Push). Past the newest
+/// sample the rower holds still (rates zero, blade out): a seat silent for
+/// longer than `timeout_s` is not present and is rowed as a passive body.
+struct LiveSeatOptions {
+  double timeout_s = 0.25;   ///< silence after which the seat is flagged absent, s
+  double keep_s = 2.0;       ///< history kept behind the integrator, s
+  /// Posture of a seat that has never reported: seat at mid-slide, upright.
+  double x_SF_idle = 0.6;
+};
+
 class RecordedSeat final : public SeatSource {
  public:
-  /// Validates the samples (finite, time increasing, ranges); throws
-  /// crewsim::Error naming the sample index and field.
+  /// Offline: validates the samples (at least 4); throws crewsim::Error
+  /// naming the sample index and field.
   RecordedSeat(std::vector<RigSample> samples, int n_oars, double l_i, double l_b);
+  /// Live: starts empty; feed it with Push.
+  RecordedSeat(int n_oars, double l_i, double l_b, const LiveSeatOptions& live);
   void Evaluate(double t, const double* y, double v, SeatKinematics* out) const override;
+
+  /// Appends a sample (live). Returns false and says why when it is invalid
+  /// (the sample is then dropped). Drops history older than keep_s behind it.
+  bool Push(const RigSample& s, std::string* why);
+  bool empty() const { return samples_.empty(); }
   double t_begin() const { return samples_.front().t; }
   double t_end() const { return samples_.back().t; }
+  /// True when a sample at most timeout_s old exists at time t (live).
+  bool PresentAt(double t) const;
 
  private:
   std::vector<RigSample> samples_;
   int n_oars_;
   double l_i_, l_b_;
+  bool live_ = false;
+  LiveSeatOptions live_opt_;
   mutable std::size_t cursor_ = 0;  // last interval used: O(1) lookups in time order
 };
 
