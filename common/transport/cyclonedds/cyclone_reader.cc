@@ -1,0 +1,109 @@
+#include <cstdio>
+
+#include "cyclone_entities.h"
+#include "cyclone_qos.h"
+
+namespace crewsim::transport::cyclonedds {
+namespace {
+
+CycloneReader* Self(void* arg) { return static_cast<CycloneReader*>(arg); }
+
+void OnSubscriptionMatched(dds_entity_t, const dds_subscription_matched_status_t st, void* arg) {
+  Self(arg)->report(StatusEvent::kMatched, st.current_count);
+}
+void OnRequestedDeadlineMissed(dds_entity_t, const dds_requested_deadline_missed_status_t st,
+                               void* arg) {
+  Self(arg)->report(StatusEvent::kDeadlineMissed, st.total_count);
+}
+void OnLivelinessChanged(dds_entity_t, const dds_liveliness_changed_status_t st, void* arg) {
+  Self(arg)->report(StatusEvent::kLivelinessChanged, st.alive_count);
+}
+
+constexpr uint32_t kTakeBatch = 64;  ///< samples per dds_take (loaned)
+
+}  // namespace
+
+CycloneReader::CycloneReader(dds_entity_t participant, dds_entity_t subscriber, dds_entity_t topic,
+                             msg::TypeId type, const std::string& topic_name, const Qos& qos,
+                             ReaderSink sink)
+    : ops_(msg::cyclonedds::GetTypeOps(type)),
+      info_(msg::GetTypeInfo(type)),
+      topic_name_(topic_name),
+      sink_(std::move(sink)) {
+  QosPtr q = MakeEntityQos(qos);
+  dds_listener_t* l = dds_create_listener(this);
+  dds_lset_subscription_matched(l, OnSubscriptionMatched);
+  dds_lset_requested_deadline_missed(l, OnRequestedDeadlineMissed);
+  dds_lset_liveliness_changed(l, OnLivelinessChanged);
+  reader_ = dds_create_reader(subscriber, topic, q.get(), l);
+  dds_delete_listener(l);
+  CheckRc(reader_, "dds_create_reader('", topic_name_, "')");
+  try {
+    waitset_ = CheckRc(dds_create_waitset(participant), "dds_create_waitset");
+    read_cond_ = CheckRc(dds_create_readcondition(reader_, DDS_ANY_STATE), "dds_create_readcondition");
+    stop_cond_ = CheckRc(dds_create_guardcondition(participant), "dds_create_guardcondition");
+    CheckRc(dds_waitset_attach(waitset_, read_cond_, read_cond_), "dds_waitset_attach");
+    CheckRc(dds_waitset_attach(waitset_, stop_cond_, stop_cond_), "dds_waitset_attach");
+  } catch (...) {
+    dds_delete(waitset_);
+    dds_delete(stop_cond_);
+    dds_delete(reader_);
+    throw;
+  }
+  thread_ = std::thread([this] { run(); });
+}
+
+CycloneReader::~CycloneReader() {
+  stop_ = true;
+  dds_set_guardcondition(stop_cond_, true);
+  if (thread_.joinable()) thread_.join();
+  dds_delete(waitset_);
+  dds_delete(stop_cond_);
+  dds_delete(reader_);  // also deletes read_cond_; waits for listener callbacks in progress
+}
+
+void CycloneReader::report(StatusEvent event, int64_t value) const {
+  if (sink_.on_status) sink_.on_status(event, value);
+}
+
+int CycloneReader::matched_writers() const {
+  dds_subscription_matched_status_t st{};
+  CheckRc(dds_get_subscription_matched_status(reader_, &st), "dds_get_subscription_matched_status('",
+          topic_name_, "')");
+  return static_cast<int>(st.current_count);
+}
+
+bool CycloneReader::drain(void* neutral) {
+  for (;;) {
+    void* samples[kTakeBatch] = {};
+    dds_sample_info_t infos[kTakeBatch];
+    const dds_return_t n = dds_take(reader_, samples, infos, kTakeBatch, kTakeBatch);
+    if (n < 0) return false;
+    if (n == 0) return true;
+    for (int32_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;  // dispose / unregister notifications
+      try {
+        ops_.from_vendor(samples[i], neutral);
+        if (sink_.on_sample) sink_.on_sample(neutral);
+      } catch (const std::exception& e) {
+        // A callback must not kill the reader thread: report and keep going.
+        std::fprintf(stderr, "crewsim cyclonedds reader '%s': %s\n", topic_name_.c_str(), e.what());
+      }
+    }
+    dds_return_loan(reader_, samples, n);
+    if (n < static_cast<dds_return_t>(kTakeBatch)) return true;
+  }
+}
+
+void CycloneReader::run() {
+  // One neutral sample reused for every delivery (valid only during on_sample).
+  std::unique_ptr<void, void (*)(void*)> neutral(info_.new_sample(), info_.delete_sample);
+  while (!stop_) {
+    dds_attach_t triggered[2];
+    const dds_return_t n = dds_waitset_wait(waitset_, triggered, 2, DDS_INFINITY);
+    if (n < 0 || stop_) return;  // the waitset is gone (participant deleted) or stopping
+    if (!drain(neutral.get())) return;
+  }
+}
+
+}  // namespace crewsim::transport::cyclonedds

@@ -1,0 +1,222 @@
+// Fast DDS 2.9 participant, writers and readers behind the neutral backend interface.
+#include "fastdds_backend.h"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <mutex>
+
+#include "crewsim/util/check.h"
+#include "crewsim_fastdds/convert.h"
+
+namespace crewsim::transport::fastdds {
+namespace dds = eprosima::fastdds::dds;
+namespace {
+
+using StatusFn = std::function<void(StatusEvent, int64_t)>;
+
+// The participant and its publisher/subscriber; shared by every writer and reader so the
+// participant outlives them whatever order the owners are destroyed in.
+struct Core {
+  dds::DomainParticipant* participant = nullptr;
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+  std::mutex mutex;
+  std::map<std::string, dds::Topic*> topics;
+
+  ~Core() {
+    if (participant == nullptr) return;
+    participant->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  }
+
+  dds::Topic* topic(msg::TypeId type, const std::string& name) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const msg::TypeInfo& info = msg::GetTypeInfo(type);
+    if (auto it = topics.find(name); it != topics.end()) {
+      CREWSIM_THROW_UNLESS(it->second->get_type_name() == info.dds_type_name,
+                           "fastdds backend: topic '", name, "' exists with type ",
+                           it->second->get_type_name(), ", not ", info.dds_type_name);
+      return it->second;
+    }
+    if (participant->find_type(info.dds_type_name).empty()) {
+      dds::TypeSupport ts(msg::fastdds::GetTypeOps(type).new_type_support());
+      CREWSIM_THROW_UNLESS(ts.register_type(participant, info.dds_type_name) == ReturnCode_t::RETCODE_OK,
+                           "fastdds backend: cannot register type ", info.dds_type_name);
+    }
+    dds::TopicQos tq = dds::TOPIC_QOS_DEFAULT;
+    dds::Topic* t = participant->create_topic(name, info.dds_type_name, tq);
+    CREWSIM_THROW_UNLESS(t != nullptr, "fastdds backend: cannot create topic '", name, "'");
+    topics[name] = t;
+    return t;
+  }
+};
+
+class FastWriter final : public WriterBackend, private dds::DataWriterListener {
+ public:
+  FastWriter(std::shared_ptr<Core> core, msg::TypeId type, const std::string& topic,
+             const Qos& qos, StatusFn on_status)
+      : core_(std::move(core)), ops_(msg::fastdds::GetTypeOps(type)), on_status_(std::move(on_status)) {
+    vendor_ = ops_.new_vendor_sample();
+    const dds::DataWriterQos wq = MapWriterQos(qos);
+    dds::Topic* t = core_->topic(type, topic);
+    writer_ = core_->publisher->create_datawriter(t, wq, this, dds::StatusMask::all());
+    CREWSIM_THROW_UNLESS(writer_ != nullptr, "fastdds backend: cannot create a writer on '", topic, "'");
+  }
+  ~FastWriter() override {
+    writer_->set_listener(nullptr);
+    core_->publisher->delete_datawriter(writer_);
+    ops_.delete_vendor_sample(vendor_);
+  }
+  void write(const void* neutral) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ops_.to_vendor(neutral, vendor_);
+    CREWSIM_THROW_UNLESS(writer_->write(vendor_), "fastdds backend: write on '",
+                         writer_->get_topic()->get_name(), "' failed (history full or timeout)");
+  }
+  void dispose(const void* neutral) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ops_.to_vendor(neutral, vendor_);
+    writer_->dispose(vendor_, dds::HANDLE_NIL);
+  }
+  void assert_liveliness() override { writer_->assert_liveliness(); }
+  int matched_readers() const override {
+    dds::PublicationMatchedStatus st;
+    writer_->get_publication_matched_status(st);
+    return st.current_count;
+  }
+
+ private:
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
+    if (on_status_) on_status_(StatusEvent::kMatched, s.current_count);
+  }
+  void on_offered_deadline_missed(dds::DataWriter*, const dds::OfferedDeadlineMissedStatus& s) override {
+    if (on_status_) on_status_(StatusEvent::kDeadlineMissed, s.total_count);
+  }
+  void on_liveliness_lost(dds::DataWriter*, const dds::LivelinessLostStatus& s) override {
+    if (on_status_) on_status_(StatusEvent::kLivelinessLost, s.total_count);
+  }
+
+  std::shared_ptr<Core> core_;
+  const msg::fastdds::TypeOps& ops_;
+  StatusFn on_status_;
+  std::mutex mutex_;
+  void* vendor_ = nullptr;
+  dds::DataWriter* writer_ = nullptr;
+};
+
+class FastReader final : public ReaderBackend, private dds::DataReaderListener {
+ public:
+  FastReader(std::shared_ptr<Core> core, msg::TypeId type, const std::string& topic,
+             const Qos& qos, ReaderSink sink)
+      : core_(std::move(core)),
+        ops_(msg::fastdds::GetTypeOps(type)),
+        info_(msg::GetTypeInfo(type)),
+        sink_(std::move(sink)) {
+    vendor_ = ops_.new_vendor_sample();
+    neutral_ = info_.new_sample();
+    const dds::DataReaderQos rq = MapReaderQos(qos);
+    dds::Topic* t = core_->topic(type, topic);
+    reader_ = core_->subscriber->create_datareader(t, rq, this, dds::StatusMask::all());
+    CREWSIM_THROW_UNLESS(reader_ != nullptr, "fastdds backend: cannot create a reader on '", topic, "'");
+  }
+  ~FastReader() override {
+    reader_->set_listener(nullptr);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);  // wait for a callback in progress
+      closed_ = true;
+    }
+    core_->subscriber->delete_datareader(reader_);
+    ops_.delete_vendor_sample(vendor_);
+    info_.delete_sample(neutral_);
+  }
+  int matched_writers() const override {
+    dds::SubscriptionMatchedStatus st;
+    reader_->get_subscription_matched_status(st);
+    return st.current_count;
+  }
+
+ private:
+  void on_data_available(dds::DataReader* r) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (closed_) return;
+    dds::SampleInfo si;
+    // Bounded: at most what the history can hold, then the next callback continues.
+    for (int i = 0; i < 100000 && r->take_next_sample(vendor_, &si) == ReturnCode_t::RETCODE_OK; ++i) {
+      if (!si.valid_data) continue;
+      ops_.from_vendor(vendor_, neutral_);
+      sink_.on_sample(neutral_);
+    }
+  }
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
+    if (sink_.on_status) sink_.on_status(StatusEvent::kMatched, s.current_count);
+  }
+  void on_requested_deadline_missed(dds::DataReader*, const dds::RequestedDeadlineMissedStatus& s) override {
+    if (sink_.on_status) sink_.on_status(StatusEvent::kDeadlineMissed, s.total_count);
+  }
+  void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& s) override {
+    if (sink_.on_status) sink_.on_status(StatusEvent::kLivelinessChanged, s.alive_count);
+  }
+
+  std::shared_ptr<Core> core_;
+  const msg::fastdds::TypeOps& ops_;
+  const msg::TypeInfo& info_;
+  ReaderSink sink_;
+  std::mutex mutex_;
+  bool closed_ = false;
+  void* vendor_ = nullptr;
+  void* neutral_ = nullptr;
+  dds::DataReader* reader_ = nullptr;
+};
+
+class FastParticipant final : public ParticipantBackend {
+ public:
+  explicit FastParticipant(const ParticipantConfig& config) : core_(std::make_shared<Core>()) {
+    CREWSIM_THROW_UNLESS(config.vendor == Vendor::kFastDds, "fastdds backend given another vendor");
+    const dds::DomainParticipantQos pq = MakeParticipantQos(config);
+    auto* factory = dds::DomainParticipantFactory::get_instance();
+    core_->participant = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), pq);
+    CREWSIM_THROW_UNLESS(core_->participant != nullptr, "fastdds backend: cannot create a participant on domain ",
+                         config.domain_id, " with profile ", config.network_profile);
+    dds::PublisherQos pub = dds::PUBLISHER_QOS_DEFAULT;
+    dds::SubscriberQos sub = dds::SUBSCRIBER_QOS_DEFAULT;
+    if (!config.partition.empty()) {
+      pub.partition().push_back(config.partition.c_str());
+      sub.partition().push_back(config.partition.c_str());
+    }
+    core_->publisher = core_->participant->create_publisher(pub);
+    core_->subscriber = core_->participant->create_subscriber(sub);
+    CREWSIM_THROW_UNLESS(core_->publisher != nullptr && core_->subscriber != nullptr,
+                         "fastdds backend: cannot create publisher/subscriber");
+  }
+  std::unique_ptr<WriterBackend> create_writer(msg::TypeId type, const std::string& topic,
+                                               const Qos& qos, StatusFn on_status) override {
+    return std::make_unique<FastWriter>(core_, type, topic, qos, std::move(on_status));
+  }
+  std::unique_ptr<ReaderBackend> create_reader(msg::TypeId type, const std::string& topic,
+                                               const Qos& qos, ReaderSink sink) override {
+    return std::make_unique<FastReader>(core_, type, topic, qos, std::move(sink));
+  }
+  Vendor vendor() const override { return Vendor::kFastDds; }
+
+ private:
+  std::shared_ptr<Core> core_;
+};
+
+}  // namespace
+
+std::unique_ptr<ParticipantBackend> CreateParticipant(const ParticipantConfig& config) {
+  return std::make_unique<FastParticipant>(config);
+}
+
+}  // namespace crewsim::transport::fastdds

@@ -1,0 +1,131 @@
+// Participant QoS per network profile: deploy/network/fastdds/<profile>.xml, loaded
+// explicitly (never the default profiles file), plus what XML cannot express.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/transport/TCPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <fstream>
+#include <mutex>
+#include <set>
+
+#include "crewsim/util/check.h"
+#include "fastdds_backend.h"
+
+namespace crewsim::transport::fastdds {
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+namespace {
+
+// The well-known prefix of discovery server 0 (the one ROS_DISCOVERY_SERVER also uses).
+constexpr const char* kServerPrefix = "44.53.00.5f.45.50.52.4f.53.49.4d.41";
+
+void LoadProfileFile(const std::string& path) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded.count(path) != 0) return;
+  CREWSIM_THROW_UNLESS(std::ifstream(path).good(), "fastdds backend: network profile file '",
+                       path, "' not found");
+  CREWSIM_THROW_UNLESS(
+      dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) ==
+          ReturnCode_t::RETCODE_OK,
+      "fastdds backend: cannot parse network profile file '", path, "'");
+  loaded.insert(path);
+}
+
+std::pair<std::string, uint16_t> SplitHostPort(const std::string& s) {
+  const size_t colon = s.rfind(':');
+  CREWSIM_THROW_UNLESS(colon != std::string::npos, "expected host:port, got '", s, "'");
+  const int port = std::stoi(s.substr(colon + 1));
+  CREWSIM_THROW_UNLESS(port > 0 && port < 65536, "port out of range in '", s, "'");
+  return {s.substr(0, colon), static_cast<uint16_t>(port)};
+}
+
+// A TCP port the OS reports free on `address` (the listener of a discovery client).
+uint16_t FreeTcpPort(const std::string& address) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  CREWSIM_THROW_UNLESS(fd >= 0, "socket() failed");
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = 0;
+  ::inet_pton(AF_INET, address.c_str(), &a.sin_addr);
+  sockaddr* sa = reinterpret_cast<sockaddr*>(&a);
+  socklen_t len = sizeof(a);
+  const bool ok = ::bind(fd, sa, sizeof(a)) == 0 && ::getsockname(fd, sa, &len) == 0;
+  ::close(fd);
+  CREWSIM_THROW_UNLESS(ok, "cannot find a free TCP port on ", address);
+  return ntohs(a.sin_port);
+}
+
+rtps::Locator_t TcpLocator(const std::string& host, uint16_t port) {
+  rtps::Locator_t loc;
+  loc.kind = LOCATOR_KIND_TCPv4;
+  rtps::IPLocator::setIPv4(loc, host);
+  rtps::IPLocator::setPhysicalPort(loc, port);
+  rtps::IPLocator::setLogicalPort(loc, port);
+  return loc;
+}
+
+std::shared_ptr<eprosima::fastdds::rtps::TCPv4TransportDescriptor> TcpTransport(
+    dds::DomainParticipantQos& qos) {
+  for (auto& t : qos.transport().user_transports) {
+    auto tcp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::TCPv4TransportDescriptor>(t);
+    if (tcp) return tcp;
+  }
+  throw Error("fastdds backend: the discovery-server profile must declare a TCPv4 transport");
+}
+
+}  // namespace
+
+dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config) {
+  const std::string path = NetworkProfilePath(config);
+  LoadProfileFile(path);
+  dds::DomainParticipantQos qos;
+  const std::string profile = "crewsim_" + config.network_profile;
+  CREWSIM_THROW_UNLESS(dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                           profile, qos) == ReturnCode_t::RETCODE_OK,
+                       "fastdds backend: profile '", profile, "' missing in ", path);
+  qos.name(config.name);
+  auto& builtin = qos.wire_protocol().builtin;
+  if (config.network_profile == "loopback") {
+    // Unicast only: lo has no MULTICAST flag on a loopback-only host (DEPENDENCIES.md 2).
+    builtin.metatrafficMulticastLocatorList.clear();
+    qos.wire_protocol().default_multicast_locator_list.clear();
+  } else if (config.network_profile == "discovery_server" ||
+             config.network_profile == "discovery_server_host") {
+    const auto [host, port] = SplitHostPort(
+        config.discovery_server.empty() ? std::string("127.0.0.1:11811") : config.discovery_server);
+    auto tcp = TcpTransport(qos);
+    const std::string bind = config.tcp_address.empty() ? std::string("127.0.0.1") : config.tcp_address;
+    tcp->interfaceWhiteList.clear();
+    tcp->interfaceWhiteList.push_back(bind);
+    tcp->listening_ports.clear();
+    if (config.network_profile == "discovery_server_host") {
+      // The server: well-known prefix, metatraffic on host:port.
+      builtin.discovery_config.discoveryProtocol = rtps::DiscoveryProtocol_t::SERVER;
+      std::istringstream(kServerPrefix) >> qos.wire_protocol().prefix;
+      tcp->add_listener_port(port);
+      builtin.metatrafficUnicastLocatorList.clear();
+      builtin.metatrafficUnicastLocatorList.push_back(TcpLocator(host, port));
+    } else {
+      // A client: connects to the server; listens on its own port so peers can reach it.
+      builtin.discovery_config.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+      rtps::RemoteServerAttributes server;
+      server.ReadguidPrefix(kServerPrefix);
+      server.metatrafficUnicastLocatorList.push_back(TcpLocator(host, port));
+      builtin.discovery_config.m_DiscoveryServers.clear();
+      builtin.discovery_config.m_DiscoveryServers.push_back(server);
+      tcp->add_listener_port(FreeTcpPort(bind));
+    }
+    builtin.metatrafficMulticastLocatorList.clear();
+    qos.wire_protocol().default_multicast_locator_list.clear();
+  }
+  return qos;
+}
+
+}  // namespace crewsim::transport::fastdds

@@ -1,0 +1,99 @@
+// Explicit mapping of the neutral Qos to Fast DDS 2.9 policies. Every policy crewsim
+// relies on is set here; nothing is left at a Fast DDS default.
+#include <cmath>
+
+#include "crewsim/util/check.h"
+#include "fastdds_backend.h"
+
+namespace crewsim::transport::fastdds {
+namespace dds = eprosima::fastdds::dds;
+namespace {
+
+// Blocking time of a reliable write when the history is full (KEEP_ALL): transport constant.
+constexpr double kMaxBlockingTime = 2.0;  // s
+
+eprosima::fastrtps::Duration_t ToDuration(double seconds) {
+  if (seconds <= 0.0) return eprosima::fastrtps::c_TimeInfinite;
+  const double whole = std::floor(seconds);
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(whole),
+                                        static_cast<uint32_t>((seconds - whole) * 1e9));
+}
+
+template <class Q>
+void MapCommon(const Qos& in, Q& out) {
+  in.validate();
+  switch (in.reliability) {
+    case Qos::Reliability::kReliable:
+      out.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+      break;
+    case Qos::Reliability::kBestEffort:
+      out.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+      break;
+  }
+  out.reliability().max_blocking_time = ToDuration(kMaxBlockingTime);
+  switch (in.durability) {
+    case Qos::Durability::kVolatile: out.durability().kind = dds::VOLATILE_DURABILITY_QOS; break;
+    case Qos::Durability::kTransientLocal:
+      out.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+      break;
+    case Qos::Durability::kTransient:
+    case Qos::Durability::kPersistent:
+      throw Error(util::StrCat("fastdds backend: durability '", ToString(in.durability),
+                               "' needs a persistence service that crewsim does not configure"));
+  }
+  switch (in.history) {
+    case Qos::History::kKeepLast:
+      out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      out.history().depth = in.depth;
+      out.resource_limits().max_samples_per_instance = in.depth;
+      break;
+    case Qos::History::kKeepAll:
+      out.history().kind = dds::KEEP_ALL_HISTORY_QOS;
+      out.history().depth = in.depth;
+      out.resource_limits().max_samples_per_instance = in.max_samples;
+      break;
+  }
+  out.resource_limits().max_samples = in.max_samples;
+  out.resource_limits().max_instances = 0;  // 0 = unlimited in Fast DDS
+  out.resource_limits().allocated_samples = std::min(in.max_samples, 256);
+  out.deadline().period = ToDuration(in.deadline);
+  switch (in.liveliness) {
+    case Qos::Liveliness::kAutomatic: out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS; break;
+    case Qos::Liveliness::kManualByParticipant:
+      out.liveliness().kind = dds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS;
+      break;
+    case Qos::Liveliness::kManualByTopic:
+      out.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+      break;
+  }
+  out.liveliness().lease_duration = ToDuration(in.lease_duration);
+  // Announce three times per lease (Fast DDS requires announcement < lease).
+  out.liveliness().announcement_period =
+      ToDuration(in.lease_duration > 0.0 ? in.lease_duration / 3.0 : 0.0);
+  out.ownership().kind = dds::SHARED_OWNERSHIP_QOS;
+  out.destination_order().kind = dds::BY_RECEPTION_TIMESTAMP_DESTINATIONORDER_QOS;
+  // No data-sharing (it would bypass the network profile and leave /dev/shm files).
+  out.data_sharing().off();
+}
+
+}  // namespace
+
+dds::DataWriterQos MapWriterQos(const Qos& qos) {
+  dds::DataWriterQos out = dds::DATAWRITER_QOS_DEFAULT;
+  MapCommon(qos, out);
+  out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  // Classic CDR only (fastcdr 1.x); Cyclone reads XCDR1 (DEPENDENCIES.md 2).
+  out.representation().m_value.clear();
+  out.representation().m_value.push_back(dds::XCDR_DATA_REPRESENTATION);
+  return out;
+}
+
+dds::DataReaderQos MapReaderQos(const Qos& qos) {
+  dds::DataReaderQos out = dds::DATAREADER_QOS_DEFAULT;
+  MapCommon(qos, out);
+  out.type_consistency().representation.m_value.clear();
+  out.type_consistency().representation.m_value.push_back(dds::XCDR_DATA_REPRESENTATION);
+  return out;
+}
+
+}  // namespace crewsim::transport::fastdds

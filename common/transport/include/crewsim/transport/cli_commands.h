@@ -1,0 +1,17 @@
+// `crewsim topics` and `crewsim echo TOPIC`, as library functions the crewsim CLI
+// dispatches to. argv[0] is the sub-command name ("topics" / "echo").
+//
+//   topics [--dds fastdds|cyclonedds] [--domain N] [--profile P] [--partition S] [--wait SECONDS]
+//     Lists every crewsim topic with its type, matched writers and samples seen in the window.
+//   echo TOPIC [--dds ..] [--domain N] [--profile P] [--partition S] [--count N] [--timeout SECONDS]
+//     Prints live samples of TOPIC (by topic name, e.g. rower_sample) until --count samples
+//     or --timeout seconds (default: 10 samples, 10 s).
+// Both return 0 on success, 1 on a timeout without data (echo), 2 on bad arguments.
+#pragma once
+
+namespace crewsim::transport {
+
+int RunTopicsCommand(int argc, char** argv);
+int RunEchoCommand(int argc, char** argv);
+
+}  // namespace crewsim::transport

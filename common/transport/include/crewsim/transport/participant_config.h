@@ -1,0 +1,39 @@
+// What a process needs to join a crewsim DDS session.
+#pragma once
+
+#include <string>
+
+#include "crewsim/transport/vendor.h"
+
+namespace crewsim::transport {
+
+struct ParticipantConfig {
+  Vendor vendor = Vendor::kFastDds;
+  int domain_id = 0;                     ///< DDS domain, 0..230 (RTPS port mapping limit)
+  /// Network profile: "loopback" (default; every test and the local session), "lan", or
+  /// "discovery_server" (Fast DDS only: a client of a Discovery Server over TCP, for
+  /// multi-site races), or "discovery_server_host" (Fast DDS only: that server itself).
+  /// The vendor files are deploy/network/<vendor>/<profile>.xml.
+  std::string network_profile = "loopback";
+  std::string partition;                 ///< DDS partition of every reader and writer ("" = default)
+  /// "host:port" of the Fast DDS Discovery Server (profile discovery_server); "" = the
+  /// address in the profile file.
+  std::string discovery_server;
+  /// Bind address for the TCP listener of a discovery_server client ("" = 127.0.0.1).
+  std::string tcp_address;
+  std::string name = "crewsim";          ///< participant name (shown by discovery tools)
+  /// Directory with network/<vendor>/<profile>.xml; "" = CREWSIM_DEPLOY_DIR env or the
+  /// deploy/ of the source tree.
+  std::string deploy_dir;
+
+  /// Throws crewsim::Error naming the field and value.
+  void validate() const;
+};
+
+/// The deploy/ directory used when ParticipantConfig::deploy_dir is empty.
+std::string DefaultDeployDir();
+
+/// Path of deploy/network/<vendor>/<profile>.xml for `config` (not checked for existence).
+std::string NetworkProfilePath(const ParticipantConfig& config);
+
+}  // namespace crewsim::transport

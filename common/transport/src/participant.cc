@@ -1,0 +1,31 @@
+#include "crewsim/transport/participant.h"
+
+#include "crewsim/util/check.h"
+
+namespace crewsim::transport {
+
+Participant::Participant(const ParticipantConfig& config) : config_(config) {
+  config_.validate();
+  backend_ = CreateParticipantBackend(config_);
+}
+
+Participant::~Participant() = default;
+
+const Qos& Participant::TopicQos(const std::string& topic) {
+  return QosCatalog::Default().at(topic);
+}
+
+void Participant::wire_writer(WriterBase& writer, const Qos& qos) {
+  qos.validate();
+  WriterBase* w = &writer;
+  writer.set_backend(backend_->create_writer(
+      writer.type(), writer.topic(), qos,
+      [w](StatusEvent e, int64_t v) { w->on_status(e, v); }));
+}
+
+void Participant::wire_reader(ReaderBase& reader, const Qos& qos) {
+  qos.validate();
+  reader.set_backend(backend_->create_reader(reader.type(), reader.topic(), qos, reader.make_sink()));
+}
+
+}  // namespace crewsim::transport
