@@ -1,7 +1,7 @@
 // Cyclone DDS backend tests beyond the vendor-parameterised conformance suite:
 // the explicit QoS mapping (read back with dds_qget_*), the errors the backend must
 // throw, and loopback behaviour (burst without loss, late joiners, deadline,
-// liveliness, partitions, a second process). Domain ids 170..189 belong to this file.
+// liveliness, partitions, a second process). Domain ids 200..215 belong to this file (transport_test_util.h DomainFor() uses 2..199).
 #include <dds/dds.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -80,7 +80,7 @@ TEST(CycloneBackend, QosMappingIsExplicit) {
   dds_duration_t blocking = 0;
   ASSERT_TRUE(dds_qget_reliability(c.get(), &rk, &blocking));
   EXPECT_EQ(rk, DDS_RELIABILITY_RELIABLE);
-  EXPECT_EQ(blocking, DDS_SECS(1));
+  EXPECT_EQ(blocking, DDS_SECS(2));
   dds_durability_kind_t dk{};
   ASSERT_TRUE(dds_qget_durability(c.get(), &dk));
   EXPECT_EQ(dk, DDS_DURABILITY_TRANSIENT_LOCAL);
@@ -144,35 +144,35 @@ TEST(CycloneBackend, UnmappableQosThrows) {
   EXPECT_THROW(cyclonedds::MakeEntityQos(q), Error);
   q.durability = Qos::Durability::kPersistent;
   EXPECT_THROW(cyclonedds::MakeEntityQos(q), Error);
-  Participant p(Config(170));
+  Participant p(Config(200));
   EXPECT_THROW(p.create_writer<RowerSample>("cyc_unmappable", q), Error);
   EXPECT_THROW(p.create_reader<RowerSample>("cyc_unmappable", q), Error);
 }
 
 TEST(CycloneBackend, ProfileErrorsThrow) {
-  ParticipantConfig c = Config(171);
+  ParticipantConfig c = Config(201);
   c.network_profile = "discovery_server";
   EXPECT_THROW(Participant{c}, Error);
-  c = Config(171);
+  c = Config(201);
   c.discovery_server = "127.0.0.1:11811";
   EXPECT_THROW(Participant{c}, Error);
-  c = Config(171);
+  c = Config(201);
   c.tcp_address = "127.0.0.1";
   EXPECT_THROW(Participant{c}, Error);
-  c = Config(171);
+  c = Config(201);
   c.deploy_dir = "/nonexistent/crewsim/deploy";
   EXPECT_THROW(Participant{c}, Error);
 }
 
 TEST(CycloneBackend, TopicTypeClashThrows) {
-  Participant p(Config(172));
+  Participant p(Config(202));
   auto w = p.create_writer<RowerSample>("cyc_clash", ReliableKeepAll());
   EXPECT_THROW(p.create_reader<RaceState>("cyc_clash", ReliableKeepAll()), Error);
 }
 
 TEST(CycloneBackend, BurstOf10000ReliableKeepAllArrivesWithoutLoss) {
-  Participant pw(Config(173));
-  Participant pr(Config(173));
+  Participant pw(Config(203));
+  Participant pr(Config(203));
   auto r = pr.create_reader<RowerSample>("cyc_burst", ReliableKeepAll());
   auto w = pw.create_writer<RowerSample>("cyc_burst", ReliableKeepAll());
   ASSERT_TRUE(w->wait_for_readers(1, 5s));
@@ -194,7 +194,7 @@ TEST(CycloneBackend, BurstOf10000ReliableKeepAllArrivesWithoutLoss) {
 }
 
 TEST(CycloneBackend, SequencesRoundTrip) {
-  Participant p(Config(174));
+  Participant p(Config(204));
   auto r = p.create_reader<RaceState>("cyc_seq", ReliableKeepAll());
   auto w = p.create_writer<RaceState>("cyc_seq", ReliableKeepAll());
   ASSERT_TRUE(w->wait_for_readers(1, 5s));
@@ -219,12 +219,12 @@ TEST(CycloneBackend, TransientLocalLateJoinerGetsLastSamplePerInstance) {
   q.durability = Qos::Durability::kTransientLocal;
   q.history = Qos::History::kKeepLast;
   q.depth = 1;
-  Participant pw(Config(175));
+  Participant pw(Config(205));
   auto w = pw.create_writer<RowerSample>("cyc_tl", q);
   for (int k = 0; k < 3; ++k) {
     for (uint8_t seat = 1; seat <= 8; ++seat) w->write(Rower(2, seat, k));
   }
-  Participant pr(Config(175));
+  Participant pr(Config(205));
   auto r = pr.create_reader<RowerSample>("cyc_tl", q);
   ASSERT_TRUE(r->wait_for_samples(8, 5s));
   std::this_thread::sleep_for(200ms);
@@ -243,7 +243,7 @@ TEST(CycloneBackend, TransientLocalLateJoinerGetsLastSamplePerInstance) {
 TEST(CycloneBackend, DeadlineMissedIsCountedOnBothSides) {
   Qos q;
   q.deadline = 0.05;
-  Participant p(Config(176));
+  Participant p(Config(206));
   auto r = p.create_reader<RowerSample>("cyc_deadline", q);
   auto w = p.create_writer<RowerSample>("cyc_deadline", q);
   ASSERT_TRUE(w->wait_for_readers(1, 5s));
@@ -262,8 +262,8 @@ TEST(CycloneBackend, ManualByTopicLivelinessIsTracked) {
   Qos q;
   q.liveliness = Qos::Liveliness::kManualByTopic;
   q.lease_duration = 0.2;
-  Participant pw(Config(177));
-  Participant pr(Config(177));
+  Participant pw(Config(207));
+  Participant pr(Config(207));
   auto r = pr.create_reader<RowerSample>("cyc_live", q);
   auto w = pw.create_writer<RowerSample>("cyc_live", q);
   ASSERT_TRUE(r->wait_for_writers(1, 5s));
@@ -285,7 +285,7 @@ TEST(CycloneBackend, ManualByTopicLivelinessIsTracked) {
 }
 
 TEST(CycloneBackend, MatchedCountsFollowTheWriter) {
-  Participant p(Config(178));
+  Participant p(Config(208));
   auto r = p.create_reader<RowerSample>("cyc_match", ReliableKeepAll());
   EXPECT_EQ(r->matched_writers(), 0);
   {
@@ -303,9 +303,9 @@ TEST(CycloneBackend, MatchedCountsFollowTheWriter) {
 }
 
 TEST(CycloneBackend, PartitionsSeparateSessions) {
-  Participant pa(Config(179, "club-a"));
-  Participant pb(Config(179, "club-b"));
-  Participant pa2(Config(179, "club-a"));
+  Participant pa(Config(209, "club-a"));
+  Participant pb(Config(209, "club-b"));
+  Participant pa2(Config(209, "club-a"));
   auto ra = pa2.create_reader<RowerSample>("cyc_part", ReliableKeepAll());
   auto rb = pb.create_reader<RowerSample>("cyc_part", ReliableKeepAll());
   auto w = pa.create_writer<RowerSample>("cyc_part", ReliableKeepAll());
@@ -319,7 +319,7 @@ TEST(CycloneBackend, PartitionsSeparateSessions) {
 }
 
 TEST(CycloneBackend, DisposeReachesNoValidSampleButKeepsReaderAlive) {
-  Participant p(Config(180));
+  Participant p(Config(210));
   auto r = p.create_reader<RowerSample>("cyc_dispose", ReliableKeepAll());
   auto w = p.create_writer<RowerSample>("cyc_dispose", ReliableKeepAll());
   ASSERT_TRUE(w->wait_for_readers(1, 5s));
@@ -337,7 +337,7 @@ constexpr const char* kChildEnv = "CREWSIM_CYCLONE_TEST_CHILD";
 
 TEST(CycloneBackend, ChildWriter) {
   if (std::getenv(kChildEnv) == nullptr) GTEST_SKIP() << "run by SecondProcessBurst";
-  Participant p(Config(181));
+  Participant p(Config(211));
   auto w = p.create_writer<RowerSample>("cyc_proc", ReliableKeepAll());
   ASSERT_TRUE(w->wait_for_readers(1, 10s));
   for (int i = 0; i < 10000; ++i) w->write(Rower(7, static_cast<uint8_t>(1 + i % 8), i));
@@ -345,7 +345,7 @@ TEST(CycloneBackend, ChildWriter) {
 }
 
 TEST(CycloneBackend, SecondProcessBurst) {
-  Participant p(Config(181));
+  Participant p(Config(211));
   auto r = p.create_reader<RowerSample>("cyc_proc", ReliableKeepAll());
   std::string self = "/proc/self/exe";
   std::string filter = "--gtest_filter=CycloneBackend.ChildWriter";
@@ -368,6 +368,33 @@ TEST(CycloneBackend, SecondProcessBurst) {
   std::printf("second process: %llu samples, lost %llu, %.3f s from spawn to the last sample\n",
               static_cast<unsigned long long>(st.samples), static_cast<unsigned long long>(st.lost), s);
 }
+
+// --- Against the Fast DDS backend in the same process (both on 127.0.0.1, no multicast).
+#ifdef CREWSIM_HAVE_FASTDDS
+void CrossVendorBurst(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  ParticipantConfig cr = Config(domain);
+  cr.vendor = reader_vendor;
+  ParticipantConfig cw = Config(domain);
+  cw.vendor = writer_vendor;
+  Participant pr(cr);
+  auto r = pr.create_reader<RowerSample>("cyc_cross", ReliableKeepAll());
+  Participant pw(cw);
+  auto w = pw.create_writer<RowerSample>("cyc_cross", ReliableKeepAll());
+  ASSERT_TRUE(w->wait_for_readers(1, 10s));
+  ASSERT_TRUE(r->wait_for_writers(1, 10s));
+  constexpr int kN = 2000;
+  for (int i = 0; i < kN; ++i) w->write(Rower(5, static_cast<uint8_t>(1 + i % 8), i));
+  ASSERT_TRUE(r->wait_for_samples(kN, 30s)) << r->status().samples;
+  EXPECT_EQ(r->status().lost, 0u);
+  const auto all = r->take_all();
+  ASSERT_FALSE(all.empty());
+  RowerSample expected = Rower(5, static_cast<uint8_t>(1 + (kN - 1) % 8), kN - 1);
+  expected.header = all.back().header;
+  EXPECT_EQ(all.back(), expected);
+}
+TEST(CycloneBackend, CycloneToFastDds) { CrossVendorBurst(Vendor::kCycloneDds, Vendor::kFastDds, 212); }
+TEST(CycloneBackend, FastDdsToCyclone) { CrossVendorBurst(Vendor::kFastDds, Vendor::kCycloneDds, 213); }
+#endif
 
 }  // namespace
 }  // namespace crewsim::transport

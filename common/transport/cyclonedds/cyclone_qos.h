@@ -12,8 +12,8 @@ namespace crewsim::transport::cyclonedds {
 
 /// Max time a reliable write may block when the writer history (KEEP_ALL) or a
 /// reader's resource limits are full before write() throws. s. Chosen to match the
-/// neutral contract "a reliable KEEP_ALL write that times out throws"; not in Qos.
-inline constexpr double kMaxBlockingTime = 1.0;
+/// transport contract (common/transport/README.md: reliable writes block at most 2 s); not in Qos.
+inline constexpr double kMaxBlockingTime = 2.0;
 
 /// Topic, reader and writer QoS for `qos`: reliability, durability, durability
 /// service (the TRANSIENT_LOCAL history a writer keeps for late joiners), history,
