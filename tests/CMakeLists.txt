@@ -18,7 +18,7 @@ function(crewsim_add_gtests layer)
   endforeach()
 endfunction()
 
-crewsim_add_gtests(physics LIBS crewsim::physics)
+crewsim_add_gtests(physics LIBS crewsim::physics crewsim::sim)
 if(TARGET crewsim::sim)
   crewsim_add_gtests(sim LIBS crewsim::sim)
 endif()
@@ -30,3 +30,12 @@ foreach(dir cli bench)
     add_subdirectory(${dir})
   endif()
 endforeach()
+if(TARGET crewsim::race)
+  crewsim_add_gtests(race LIBS crewsim::race)
+endif()
+
+# DDS transport: conformance suite (parameterised over every backend built), cross-vendor,
+# multi-host (network namespaces) tests. Each test uses its own DDS domain.
+if(TARGET crewsim::transport)
+  crewsim_add_gtests(transport LIBS crewsim::transport crewsim::transport_backends)
+endif()

@@ -11,6 +11,9 @@ namespace {
 
 // Blocking time of a reliable write when the history is full (KEEP_ALL): transport constant.
 constexpr double kMaxBlockingTime = 2.0;  // s
+// Instances a reader or writer may hold (Fast DDS needs finite limits when max_samples is
+// finite): 8 seats x 8 boats x 16 races, or 1024 processes on the status topic.
+constexpr int32_t kMaxInstances = 1024;
 
 eprosima::fastrtps::Duration_t ToDuration(double seconds) {
   if (seconds <= 0.0) return eprosima::fastrtps::c_TimeInfinite;
@@ -41,20 +44,27 @@ void MapCommon(const Qos& in, Q& out) {
       throw Error(util::StrCat("fastdds backend: durability '", ToString(in.durability),
                                "' needs a persistence service that crewsim does not configure"));
   }
+  // Fast DDS requires max_samples >= max_instances x max_samples_per_instance.
   switch (in.history) {
     case Qos::History::kKeepLast:
       out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
       out.history().depth = in.depth;
       out.resource_limits().max_samples_per_instance = in.depth;
+      CREWSIM_THROW_UNLESS(static_cast<int64_t>(in.depth) * kMaxInstances <= in.max_samples,
+                           "fastdds backend: Qos.max_samples = ", in.max_samples,
+                           " must be at least depth x ", kMaxInstances, " instances = ",
+                           static_cast<int64_t>(in.depth) * kMaxInstances);
       break;
     case Qos::History::kKeepAll:
       out.history().kind = dds::KEEP_ALL_HISTORY_QOS;
       out.history().depth = in.depth;
-      out.resource_limits().max_samples_per_instance = in.max_samples;
+      CREWSIM_THROW_UNLESS(in.max_samples >= kMaxInstances, "fastdds backend: KEEP_ALL needs Qos.max_samples >= ",
+                           kMaxInstances, " (one per instance), got ", in.max_samples);
+      out.resource_limits().max_samples_per_instance = in.max_samples / kMaxInstances;
       break;
   }
   out.resource_limits().max_samples = in.max_samples;
-  out.resource_limits().max_instances = 0;  // 0 = unlimited in Fast DDS
+  out.resource_limits().max_instances = kMaxInstances;
   out.resource_limits().allocated_samples = std::min(in.max_samples, 256);
   out.deadline().period = ToDuration(in.deadline);
   switch (in.liveliness) {

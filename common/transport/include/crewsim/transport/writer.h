@@ -33,6 +33,12 @@ class WriterBase {
   /// Waits until at least `n` readers are matched; false on timeout.
   bool wait_for_readers(int n, std::chrono::duration<double> timeout) const;
   void assert_liveliness() { backend_->assert_liveliness(); }
+  /// Test hook: advances the sequence number by `n` as if n samples had been lost on the
+  /// way, so a test can check the reader's gap count through a real backend.
+  void skip_sequence_numbers_for_test(uint64_t n) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    seq_ += n;
+  }
 
   // Used by Participant while wiring the backend.
   void set_backend(std::unique_ptr<WriterBackend> backend) { backend_ = std::move(backend); }

@@ -1,0 +1,180 @@
+// The neutral part: QoS file, vendor parsing, config validation, sequence tracking.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "crewsim/msg/types.h"
+#include "crewsim/transport/participant_config.h"
+#include "crewsim/transport/qos.h"
+#include "crewsim/transport/status.h"
+#include "crewsim/transport/vendor.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::transport {
+namespace {
+
+constexpr const char* kOneTopic = R"(topics:
+  t:
+    reliability: reliable
+    durability: transient_local
+    history: keep_last
+    depth: 5
+    max_samples: 100
+    deadline: 0.25
+    liveliness: manual_by_topic
+    lease_duration: infinite
+)";
+
+TEST(QosFile, DeployFileDeclaresEveryTopicType) {
+  const QosCatalog& cat = QosCatalog::Default();
+  for (msg::TypeId id : msg::AllTypeIds()) {
+    EXPECT_TRUE(cat.has(msg::GetTypeInfo(id).default_topic)) << msg::GetTypeInfo(id).default_topic;
+  }
+  EXPECT_EQ(cat.topics().size(), msg::AllTypeIds().size());
+}
+
+TEST(QosFile, IssueRequirements) {
+  const QosCatalog& cat = QosCatalog::Default();
+  EXPECT_EQ(cat.at("boat_state").durability, Qos::Durability::kTransientLocal);
+  EXPECT_EQ(cat.at("race_state").durability, Qos::Durability::kTransientLocal);
+  const Qos& rs = cat.at("rower_sample");
+  EXPECT_EQ(rs.reliability, Qos::Reliability::kReliable);
+  EXPECT_EQ(rs.history, Qos::History::kKeepLast);
+  EXPECT_GT(rs.deadline, 0.0);  // a silent station is detected
+  EXPECT_GT(cat.at("status").lease_duration, 0.0);
+}
+
+TEST(QosFile, ParsesEveryField) {
+  const QosCatalog cat = QosCatalog::FromYaml(kOneTopic);
+  const Qos& q = cat.at("t");
+  EXPECT_EQ(q.reliability, Qos::Reliability::kReliable);
+  EXPECT_EQ(q.durability, Qos::Durability::kTransientLocal);
+  EXPECT_EQ(q.history, Qos::History::kKeepLast);
+  EXPECT_EQ(q.depth, 5);
+  EXPECT_EQ(q.max_samples, 100);
+  EXPECT_DOUBLE_EQ(q.deadline, 0.25);
+  EXPECT_EQ(q.liveliness, Qos::Liveliness::kManualByTopic);
+  EXPECT_EQ(q.lease_duration, 0.0);
+  EXPECT_THROW(cat.at("missing"), Error);
+}
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+TEST(QosFile, RejectsMissingUnknownAndBadValues) {
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "    depth: 5\n", "")), Error);
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "depth: 5", "depth: 5\n    colour: red")), Error);
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "reliable", "sometimes")), Error);
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "transient_local", "durable")), Error);
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "keep_last", "keep_some")), Error);
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "manual_by_topic", "sometimes")), Error);
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "0.25", "soon")), Error);
+  EXPECT_THROW(QosCatalog::FromYaml(Replace(kOneTopic, "topics:", "topicz:")), Error);
+  EXPECT_THROW(QosCatalog::FromFile("/nonexistent/topics.yaml"), Error);
+}
+
+TEST(QosValidate, EveryBoundThrows) {
+  Qos q;
+  EXPECT_NO_THROW(q.validate());
+  q.depth = 0;
+  EXPECT_THROW(q.validate(), Error);
+  q = Qos{};
+  q.depth = 100001;
+  EXPECT_THROW(q.validate(), Error);
+  q = Qos{};
+  q.max_samples = 0;
+  EXPECT_THROW(q.validate(), Error);
+  q = Qos{};
+  q.deadline = -1.0;
+  EXPECT_THROW(q.validate(), Error);
+  q = Qos{};
+  q.lease_duration = -0.1;
+  EXPECT_THROW(q.validate(), Error);
+  q = Qos{};
+  q.depth = 50;
+  q.max_samples = 10;
+  EXPECT_THROW(q.validate(), Error);
+}
+
+TEST(Vendor, ParseAndEnv) {
+  EXPECT_EQ(ParseVendor("fastdds"), Vendor::kFastDds);
+  EXPECT_EQ(ParseVendor("cyclonedds"), Vendor::kCycloneDds);
+  EXPECT_EQ(ParseVendor(VendorName(Vendor::kCycloneDds)), Vendor::kCycloneDds);
+  EXPECT_THROW(ParseVendor("opendds"), Error);
+  ::setenv("CREWSIM_DDS", "cyclonedds", 1);
+  EXPECT_EQ(VendorFromEnv(), Vendor::kCycloneDds);
+  ::setenv("CREWSIM_DDS", "", 1);
+  EXPECT_EQ(VendorFromEnv(Vendor::kFastDds), Vendor::kFastDds);
+  ::setenv("CREWSIM_DDS", "rti", 1);
+  EXPECT_THROW(VendorFromEnv(), Error);
+  ::unsetenv("CREWSIM_DDS");
+}
+
+TEST(ParticipantConfigTest, ValidateBounds) {
+  ParticipantConfig c;
+  EXPECT_NO_THROW(c.validate());
+  c.domain_id = -1;
+  EXPECT_THROW(c.validate(), Error);
+  c.domain_id = 231;
+  EXPECT_THROW(c.validate(), Error);
+  c = ParticipantConfig{};
+  c.network_profile = "wifi";
+  EXPECT_THROW(c.validate(), Error);
+  c = ParticipantConfig{};
+  c.discovery_server = "no-port";
+  EXPECT_THROW(c.validate(), Error);
+  c = ParticipantConfig{};
+  c.partition = "race-*";
+  EXPECT_THROW(c.validate(), Error);
+}
+
+TEST(ParticipantConfigTest, ProfilesExistForBothVendors) {
+  for (Vendor v : {Vendor::kFastDds, Vendor::kCycloneDds}) {
+    for (const char* p : {"loopback", "lan"}) {
+      ParticipantConfig c;
+      c.vendor = v;
+      c.network_profile = p;
+      EXPECT_TRUE(std::ifstream(NetworkProfilePath(c)).good()) << NetworkProfilePath(c);
+    }
+  }
+}
+
+TEST(SequenceTracker, CountsGapsPerWriter) {
+  SequenceTracker t;
+  for (uint64_t s : {1, 2, 3, 6, 7, 10}) t.record(0xA, s);  // 4, 5, 8, 9 lost
+  for (uint64_t s : {5, 6, 7}) t.record(0xB, s);            // joined late: nothing lost
+  EXPECT_EQ(t.lost(), 4u);
+  EXPECT_EQ(t.writers(), 2u);
+  t.record(0xA, 8);  // late arrival: reordered, no longer lost
+  EXPECT_EQ(t.lost(), 3u);
+  EXPECT_EQ(t.reordered(), 1u);
+  t.record(0xA, 8);  // duplicate
+  EXPECT_EQ(t.duplicates(), 1u);
+  EXPECT_EQ(t.lost(), 3u);
+}
+
+TEST(SequenceTracker, LongGapAndWindow) {
+  SequenceTracker t;
+  t.record(1, 1);
+  t.record(1, 1000);
+  EXPECT_EQ(t.lost(), 998u);
+  t.record(1, 999);
+  EXPECT_EQ(t.lost(), 997u);
+  EXPECT_EQ(t.duplicates(), 0u);
+}
+
+TEST(TypeRegistry, NamesMatchIdl) {
+  const msg::TypeInfo& r = msg::GetTypeInfo(msg::TypeId::kRowerSample);
+  EXPECT_STREQ(r.dds_type_name, "crewsim::RowerSample");
+  EXPECT_STREQ(r.default_topic, "rower_sample");
+  EXPECT_STREQ(r.keys, "boat_id, seat");
+  EXPECT_STREQ(r.extensibility, "final");
+  EXPECT_STREQ(msg::GetTypeInfo(msg::TypeId::kStatus).keys, "process");
+  for (msg::TypeId id : msg::AllTypeIds()) EXPECT_EQ(msg::GetTypeInfo(id).id, id);
+}
+
+}  // namespace
+}  // namespace crewsim::transport
