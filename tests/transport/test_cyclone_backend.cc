@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <vector>
 #include <chrono>
 #include <cstdlib>
 #include <string>
@@ -184,13 +186,25 @@ TEST(CycloneBackend, BurstOf10000ReliableKeepAllArrivesWithoutLoss) {
   EXPECT_EQ(st.lost, 0u);
   EXPECT_EQ(st.duplicates, 0u);
   EXPECT_EQ(st.writers_seen, 1u);
+  // DDS orders samples per instance only; the reader delivers each take (up to 256) in
+  // source-timestamp order, so a burst may interleave seats differently across takes.
   const auto all = r->take_all();
   ASSERT_EQ(all.size(), static_cast<size_t>(kN));
-  EXPECT_EQ(all.back(), [&] {  // every field survives the two conversions
-    RowerSample s = Rower(1, static_cast<uint8_t>(1 + (kN - 1) % 8), (kN - 1) * 0.01);
-    s.header = all.back().header;
-    return s;
-  }());
+  std::vector<bool> seen(kN + 1, false);
+  std::array<uint64_t, 9> last_seq_of_seat{};
+  for (const RowerSample& got : all) {
+    const uint64_t seq = got.header.seq;
+    ASSERT_TRUE(seq >= 1 && seq <= static_cast<uint64_t>(kN) && !seen[seq]) << seq;
+    seen[seq] = true;
+    ASSERT_GT(seq, last_seq_of_seat[got.seat]) << "per-instance order broken at seat " << int{got.seat};
+    last_seq_of_seat[got.seat] = seq;
+    // every field survives the two conversions
+    const int i = static_cast<int>(seq) - 1;
+    RowerSample s = Rower(1, static_cast<uint8_t>(1 + i % 8), i * 0.01);
+    s.header = got.header;
+    ASSERT_EQ(got, s) << "sample " << i;
+  }
+  RecordProperty("reordered_across_instances", std::to_string(st.reordered));
 }
 
 TEST(CycloneBackend, SequencesRoundTrip) {

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include "cyclone_entities.h"
@@ -19,7 +21,7 @@ void OnLivelinessChanged(dds_entity_t, const dds_liveliness_changed_status_t st,
   Self(arg)->report(StatusEvent::kLivelinessChanged, st.alive_count);
 }
 
-constexpr uint32_t kTakeBatch = 64;  ///< samples per dds_take (loaned)
+constexpr uint32_t kTakeBatch = 256;  ///< samples per dds_take (loaned)
 
 }  // namespace
 
@@ -80,7 +82,16 @@ bool CycloneReader::drain(void* neutral) {
     const dds_return_t n = dds_take(reader_, samples, infos, kTakeBatch, kTakeBatch);
     if (n < 0) return false;
     if (n == 0) return true;
-    for (int32_t i = 0; i < n; ++i) {
+    // dds_take returns the cache grouped by instance; deliver in source-timestamp order
+    // instead (stable, so one instance keeps its own order), as a reader sees it on
+    // Fast DDS and as a writer wrote it across instances.
+    std::array<uint32_t, kTakeBatch> order{};
+    for (uint32_t i = 0; i < static_cast<uint32_t>(n); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.begin() + n, [&](uint32_t a, uint32_t b) {
+      return infos[a].source_timestamp < infos[b].source_timestamp;
+    });
+    for (int32_t k = 0; k < n; ++k) {
+      const uint32_t i = order[static_cast<size_t>(k)];
       if (!infos[i].valid_data) continue;  // dispose / unregister notifications
       try {
         ops_.from_vendor(samples[i], neutral);
