@@ -1,0 +1,165 @@
+// Fast DDS <-> Cyclone DDS on the loopback profile: every topic type, both directions,
+// both start orders (reader first; writer already running when the reader joins).
+// Durable topics must reach a late reader of the other vendor without a rewrite.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+#include <tuple>
+
+#include "crewsim/transport/participant.h"
+#include "transport_test_util.h"
+
+namespace crewsim::transport {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::LoopbackConfig;
+using testing::MakeSample;
+using testing::SameBody;
+
+struct Case {
+  Vendor writer;
+  Vendor reader;
+  bool writer_first;
+  int domain;
+};
+
+std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(VendorName(info.param.writer)) + "_to_" + std::string(VendorName(info.param.reader)) +
+         (info.param.writer_first ? "_writer_first" : "_reader_first");
+}
+
+bool BothBuilt() { return testing::BuiltVendors().size() == 2; }
+
+class CrossVendor : public ::testing::TestWithParam<Case> {
+ protected:
+  testing::ShmGuard shm_;
+};
+
+// One topic type: its writer and reader, and the sample to send.
+template <class T>
+struct Lane {
+  std::unique_ptr<Writer<T>> w;
+  std::unique_ptr<Reader<T>> r;
+  T sent;
+  bool durable = false;
+};
+
+template <class T>
+void MakeWriter(Lane<T>& lane, Participant& p, int i) {
+  lane.w = p.create_writer<T>();
+  lane.sent = MakeSample<T>(i);
+  lane.durable = Participant::TopicQos(Participant::DefaultTopic<T>()).durability ==
+                 Qos::Durability::kTransientLocal;
+}
+
+template <class T>
+void MakeReader(Lane<T>& lane, Participant& p) {
+  lane.r = p.create_reader<T>();
+}
+
+// Durable topics: written once, before the reader may exist; the reader must get exactly it.
+template <class T>
+void WriteDurable(Lane<T>& lane) {
+  if (lane.durable) lane.w->write(lane.sent);
+}
+
+template <class T>
+void Check(Lane<T>& lane) {
+  SCOPED_TRACE(msg::GetTypeInfo(msg::TopicTraits<T>::kId).name);
+  ASSERT_TRUE(lane.w->wait_for_readers(1, 15s));
+  std::optional<T> got;
+  if (lane.durable) {
+    got = lane.r->wait_for(10s);
+  } else {
+    // Volatile: the first samples may precede the other vendor's discovery of the writer
+    // (DEPENDENCIES.md 2, start-order race); write until one arrives (bounded).
+    for (int k = 0; k < 500 && !got; ++k) {
+      lane.w->write(lane.sent);
+      got = lane.r->wait_for(20ms);
+    }
+  }
+  ASSERT_TRUE(got.has_value());
+  EXPECT_TRUE(SameBody(lane.sent, *got));
+  EXPECT_EQ(got->header.writer_id, lane.w->writer_id());
+}
+
+TEST_P(CrossVendor, EveryTopicType) {
+  if (!BothBuilt()) GTEST_SKIP() << "needs both backends built";
+  const Case c = GetParam();
+  std::tuple<Lane<msg::RowerSample>, Lane<msg::BoatState>, Lane<msg::SeatLoads>,
+             Lane<msg::StrokeMetrics>, Lane<msg::RaceControl>, Lane<msg::RaceState>,
+             Lane<msg::Status>>
+      lanes;
+  std::unique_ptr<Participant> pw, pr;
+  auto make_writers = [&] {
+    pw = std::make_unique<Participant>(LoopbackConfig(c.writer, c.domain, "writer"));
+    int i = 0;
+    std::apply([&](auto&... l) { (MakeWriter(l, *pw, ++i), ...); }, lanes);
+    std::apply([&](auto&... l) { (WriteDurable(l), ...); }, lanes);
+  };
+  auto make_readers = [&] {
+    pr = std::make_unique<Participant>(LoopbackConfig(c.reader, c.domain, "reader"));
+    std::apply([&](auto&... l) { (MakeReader(l, *pr), ...); }, lanes);
+  };
+  if (c.writer_first) {
+    make_writers();
+    std::this_thread::sleep_for(1s);  // the writer is "already running"
+    make_readers();
+  } else {
+    make_readers();
+    std::this_thread::sleep_for(500ms);
+    make_writers();
+  }
+  std::apply([&](auto&... l) { (Check(l), ...); }, lanes);
+  // Readers and writers go before their participants.
+  std::apply([&](auto&... l) { ((l.r.reset(), l.w.reset()), ...); }, lanes);
+}
+
+// A reliable KEEP_ALL burst across vendors arrives complete.
+void Burst(Vendor writer, Vendor reader, int domain) {
+  testing::ShmGuard shm;
+  Participant pr(LoopbackConfig(reader, domain, "reader"));
+  Participant pw(LoopbackConfig(writer, domain, "writer"));
+  Qos q = Participant::TopicQos("rower_sample");
+  q.history = Qos::History::kKeepAll;
+  q.deadline = 0.0;
+  auto r = pr.create_reader<msg::RowerSample>("rower_burst_x", q);
+  auto w = pw.create_writer<msg::RowerSample>("rower_burst_x", q);
+  ASSERT_TRUE(w->wait_for_readers(1, 15s));
+  ASSERT_TRUE(r->wait_for_writers(1, 15s));
+  // Let the reader's side finish discovery of the writer before the burst.
+  std::this_thread::sleep_for(1s);
+  constexpr uint64_t kN = 5000;
+  msg::RowerSample s = MakeSample<msg::RowerSample>(0);
+  for (uint64_t k = 0; k < kN; ++k) {
+    s.seat = static_cast<uint8_t>(1 + k % 8);
+    w->write(s);
+  }
+  ASSERT_TRUE(r->wait_for_samples(kN, 30s)) << "received " << r->status().samples;
+  EXPECT_EQ(r->status().lost, 0u);
+  EXPECT_EQ(r->status().samples, kN);
+}
+
+TEST(CrossVendorBurst, FastToCyclone) {
+  if (!BothBuilt()) GTEST_SKIP() << "needs both backends built";
+  Burst(Vendor::kFastDds, Vendor::kCycloneDds, 48);
+}
+
+TEST(CrossVendorBurst, CycloneToFast) {
+  if (!BothBuilt()) GTEST_SKIP() << "needs both backends built";
+  Burst(Vendor::kCycloneDds, Vendor::kFastDds, 49);
+}
+
+// Domains 40, 42, 44, 46 (DomainFor ids 20..23); the bursts use 48 and 49.
+INSTANTIATE_TEST_SUITE_P(
+    Loopback, CrossVendor,
+    ::testing::Values(Case{Vendor::kFastDds, Vendor::kCycloneDds, false, 40},
+                      Case{Vendor::kFastDds, Vendor::kCycloneDds, true, 42},
+                      Case{Vendor::kCycloneDds, Vendor::kFastDds, false, 44},
+                      Case{Vendor::kCycloneDds, Vendor::kFastDds, true, 46}),
+    CaseName);
+
+}  // namespace
+}  // namespace crewsim::transport
