@@ -1,6 +1,6 @@
 add_subdirectory(util)
 add_subdirectory(physics)
-foreach(dir config sim transport)
+foreach(dir config sim transport race)
   if(dir STREQUAL "transport" AND NOT CREWSIM_BUILD_TRANSPORT)
     continue()
   endif()

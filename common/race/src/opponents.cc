@@ -1,0 +1,182 @@
+#include "crewsim/race/opponents.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "crewsim/physics/crew_boat_simulator.h"
+#include "crewsim/race/race_control.h"
+#include "crewsim/sim/crew_builder.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::race {
+
+using util::StrCat;
+
+OpponentState Opponent::StateAt(double t_race) {
+  CREWSIM_THROW_UNLESS(std::isfinite(t_race) && t_race >= last_t_, "opponent '", id_,
+                       "': StateAt needs non-decreasing finite times, got ", t_race, " after ", last_t_);
+  last_t_ = t_race;
+  if (t_race <= 0.0) return OpponentState{t_race, 0.0, 0.0};  // held at the line
+  return Advance(t_race);
+}
+
+// ---- PaceBoat ---------------------------------------------------------------
+
+void PaceBoatParams::validate() const {
+  util::RequireInRange("pace boat", "split_500m_s", split_500m_s, 60.0, 600.0, "s");
+  util::RequireInRange("pace boat", "accel_time_s", accel_time_s, 0.05, 30.0, "s");
+  double last = -1.0;
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const std::string obj = StrCat("pace boat profile[", i, "]");
+    util::RequireInRange(obj, "from_m", profile[i].from_m, 0.0, 20000.0, "m");
+    util::RequireInRange(obj, "split_500m_s", profile[i].split_500m_s, 60.0, 600.0, "s");
+    CREWSIM_THROW_UNLESS(profile[i].from_m > last, obj, ".from_m = ", profile[i].from_m,
+                         ": must increase along the profile (previous ", last, ")");
+    last = profile[i].from_m;
+  }
+}
+
+PaceBoat::PaceBoat(std::string id, PaceBoatParams params) : Opponent(std::move(id)), p_(std::move(params)) {
+  p_.validate();
+}
+
+double PaceBoat::TargetSpeed(double d) const {
+  double split = p_.split_500m_s;
+  for (const auto& seg : p_.profile)
+    if (d >= seg.from_m) split = seg.split_500m_s;
+  return 500.0 / split;
+}
+
+void PaceBoat::Step(double h, double* d, double* v) const {
+  // RK4 on d_dot = v, v_dot = (v_target(d) - v) / tau.
+  const double tau = p_.accel_time_s;
+  auto acc = [&](double dd, double vv) { return (TargetSpeed(dd) - vv) / tau; };
+  const double k1d = *v, k1v = acc(*d, *v);
+  const double k2d = *v + 0.5 * h * k1v, k2v = acc(*d + 0.5 * h * k1d, *v + 0.5 * h * k1v);
+  const double k3d = *v + 0.5 * h * k2v, k3v = acc(*d + 0.5 * h * k2d, *v + 0.5 * h * k2v);
+  const double k4d = *v + h * k3v, k4v = acc(*d + h * k3d, *v + h * k3v);
+  *d += h / 6.0 * (k1d + 2 * k2d + 2 * k3d + k4d);
+  *v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+}
+
+OpponentState PaceBoat::Advance(double t_race) {
+  constexpr double kDt = 0.01;
+  while (t_ + kDt <= t_race) {
+    Step(kDt, &d_, &v_);
+    t_ += kDt;
+  }
+  // A partial step from the grid to the asked time (the grid state is kept).
+  double d = d_, v = v_;
+  if (t_race > t_) Step(t_race - t_, &d, &v);
+  return OpponentState{t_race, d, v};
+}
+
+// ---- GhostBoat --------------------------------------------------------------
+
+std::vector<GhostSample> LoadGhostCsv(const std::string& path) {
+  std::ifstream in(path);
+  CREWSIM_THROW_UNLESS(in.good(), "ghost file ", path, ": cannot be opened");
+  std::string line;
+  CREWSIM_THROW_UNLESS(static_cast<bool>(std::getline(in, line)), "ghost file ", path, ": empty");
+  // Header: find the three columns by name.
+  int ct = -1, cd = -1, cv = -1, n_cols = 0;
+  {
+    std::stringstream ss(line);
+    std::string name;
+    for (; std::getline(ss, name, ','); ++n_cols) {
+      while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
+      if (name == "t_s") ct = n_cols;
+      if (name == "distance_m") cd = n_cols;
+      if (name == "speed_mps") cv = n_cols;
+    }
+  }
+  CREWSIM_THROW_UNLESS(ct >= 0 && cd >= 0 && cv >= 0, "ghost file ", path,
+                       ", line 1: the header needs columns t_s, distance_m and speed_mps");
+  std::vector<GhostSample> out;
+  std::vector<double> row;
+  for (long line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty() || line == "\r") continue;
+    row.clear();
+    const char* p = line.c_str();
+    while (*p != '\0') {
+      char* end = nullptr;
+      row.push_back(std::strtod(p, &end));
+      CREWSIM_THROW_UNLESS(end != p, "ghost file ", path, ", line ", line_no, ": column ", row.size(),
+                           " is not a number");
+      p = end;
+      while (*p == ' ' || *p == '\r') ++p;
+      if (*p == ',') ++p;
+    }
+    const auto need = static_cast<std::size_t>(std::max({ct, cd, cv}));
+    CREWSIM_THROW_UNLESS(row.size() > need, "ghost file ", path, ", line ", line_no, ": ", row.size(),
+                         " columns, need at least ", need + 1);
+    const GhostSample s{row[static_cast<std::size_t>(ct)], row[static_cast<std::size_t>(cd)],
+                        row[static_cast<std::size_t>(cv)]};
+    CREWSIM_THROW_UNLESS(std::isfinite(s.t) && std::isfinite(s.distance) && std::isfinite(s.speed), "ghost file ",
+                         path, ", line ", line_no, ": non-finite value");
+    if (!out.empty() && s.t <= out.back().t) continue;  // rounded duplicate time (e.g. the finish sample)
+    out.push_back(s);
+  }
+  CREWSIM_THROW_UNLESS(out.size() >= 2, "ghost file ", path, ": needs at least two samples, has ", out.size());
+  return out;
+}
+
+GhostBoat::GhostBoat(std::string id, std::vector<GhostSample> samples)
+    : Opponent(std::move(id)), s_(std::move(samples)) {
+  CREWSIM_THROW_UNLESS(s_.size() >= 2, "ghost '", this->id(), "': needs at least two samples");
+  for (std::size_t i = 1; i < s_.size(); ++i)
+    CREWSIM_THROW_UNLESS(s_[i].t > s_[i - 1].t, "ghost '", this->id(), "': sample ", i, " time ", s_[i].t,
+                         " does not increase");
+  // The run-on speed: mean over the last 5 s of the recording.
+  const GhostSample& last = s_.back();
+  std::size_t j = s_.size() - 1;
+  while (j > 0 && last.t - s_[j].t < 5.0) --j;
+  tail_speed_ = last.t > s_[j].t ? (last.distance - s_[j].distance) / (last.t - s_[j].t) : last.speed;
+}
+
+OpponentState GhostBoat::Advance(double t_race) {
+  const GhostSample& last = s_.back();
+  if (t_race >= last.t) return OpponentState{t_race, last.distance + tail_speed_ * (t_race - last.t), tail_speed_};
+  if (t_race <= s_.front().t) return OpponentState{t_race, s_.front().distance, s_.front().speed};
+  while (k_ + 1 < s_.size() && s_[k_ + 1].t <= t_race) ++k_;
+  const GhostSample& a = s_[k_];
+  const GhostSample& b = s_[k_ + 1];
+  const double d = HermiteAt(a.t, a.distance, a.speed, b.t, b.distance, b.speed, t_race);
+  const double w = (t_race - a.t) / (b.t - a.t);
+  return OpponentState{t_race, d, a.speed + w * (b.speed - a.speed)};
+}
+
+// ---- ModelCrew --------------------------------------------------------------
+
+void ModelCrewParams::validate() const {
+  util::RequireInRange("model crew", "race_distance_m", race_distance_m, 1.0, 20000.0, "m");
+  util::RequireInRange("model crew", "run_out_m", run_out_m, 0.0, 1000.0, "m");
+  util::RequireInRange("model crew", "output_interval_s", output_interval_s, 1e-4, 1.0, "s");
+  util::RequireInRange("model crew", "rtol", rtol, 1e-9, 1e-2);
+  CREWSIM_THROW_UNLESS(!crew.seats.empty(), "model crew: the crew has no seats");
+}
+
+ModelCrew::ModelCrew(std::string id, ModelCrewParams params) : Opponent(std::move(id)) {
+  params.validate();
+  sim::CrewInputs in = sim::BuildCrewInputs(params.crew, params.flags);
+  physics::SimulationOptions opt;
+  opt.distance_m = params.race_distance_m + params.run_out_m;
+  opt.max_time_s = std::max(60.0, opt.distance_m / 1.5);  // the slowest plausible boat, as crewsim simulate
+  opt.output_interval_s = params.output_interval_s;
+  opt.compute_loads = false;
+  opt.rtol = params.rtol;
+  sim_ = std::make_unique<physics::CrewBoatSimulator>(in.model, std::move(in.seats), opt);
+}
+
+ModelCrew::~ModelCrew() = default;
+
+OpponentState ModelCrew::Advance(double t_race) {
+  sim_->AdvanceTo(t_race, {});  // after the run-out the boat stays where it stopped
+  const physics::BoatSample& s = sim_->last_sample();
+  return OpponentState{s.t, s.distance, s.speed};
+}
+
+}  // namespace crewsim::race
