@@ -1,4 +1,4 @@
-foreach(dir crewsim)
+foreach(dir crewsim crewsim-dds-tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -243,16 +243,18 @@ def gen_neutral_impl(structs):
             o.append(f'  Indent(os, indent); os << "{f.name}:";')
             if f.dim or f.kind == "seq":
                 nested = f.kind in ("struct", "seq")
+                if nested:
+                    o.append("  os << '\\n';")
                 o.append(f"  for (size_t i = 0; i < v.{f.name}.size(); ++i) {{")
                 if nested:
-                    o.append(f"    os << '\\n'; Indent(os, indent + 2); os << \"[\" << i << \"]\";")
+                    o.append(f"    Indent(os, indent + 2); os << \"[\" << i << \"]\";")
                     o.append(f"    PrintValue(os, v.{f.name}[i], indent + 2);")
                 else:
                     o.append(f"    os << (i == 0 ? \" [\" : \", \"); PrintValue(os, v.{f.name}[i], indent);")
                 o.append("  }")
                 if not nested:
                     o.append(f"  os << ']';")
-                o.append("  os << '\\n';")
+                    o.append("  os << '\\n';")
             elif f.kind == "struct":
                 o.append(f"  PrintValue(os, v.{f.name}, indent);")
             else:

@@ -1,17 +1,163 @@
+// crewsim topics / crewsim echo TOPIC (and the shared flag parsing of the DDS tools).
 #include "crewsim/transport/cli_commands.h"
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "crewsim/transport/cli_options.h"
+#include "crewsim/transport/erased.h"
+#include "crewsim/transport/participant.h"
+#include "crewsim/util/check.h"
 
 namespace crewsim::transport {
 
-int RunTopicsCommand(int, char**) {
-  std::fprintf(stderr, "crewsim topics: not implemented yet\n");
-  return 2;
+msg::TypeId TypeIdForTopic(const std::string& topic) {
+  std::string known;
+  for (msg::TypeId id : msg::AllTypeIds()) {
+    if (topic == msg::GetTypeInfo(id).default_topic) return id;
+    known += known.empty() ? "" : ", ";
+    known += msg::GetTypeInfo(id).default_topic;
+  }
+  throw Error(util::StrCat("unknown topic '", topic, "': crewsim topics are ", known));
 }
 
-int RunEchoCommand(int, char**) {
-  std::fprintf(stderr, "crewsim echo: not implemented yet\n");
-  return 2;
+Qos ObserverQos() {
+  Qos q;
+  q.reliability = Qos::Reliability::kBestEffort;
+  q.durability = Qos::Durability::kVolatile;
+  q.history = Qos::History::kKeepLast;
+  q.depth = 1;
+  q.max_samples = 100000;
+  q.deadline = 0.0;
+  q.liveliness = Qos::Liveliness::kAutomatic;
+  q.lease_duration = 0.0;
+  return q;
+}
+
+CliOptions ParseCliOptions(int argc, char** argv, std::vector<std::string>* positional) {
+  CliOptions o;
+  o.config.vendor = VendorFromEnv();
+  o.config.name = argc > 0 ? std::string("crewsim-") + argv[0] : "crewsim-tool";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      CREWSIM_THROW_UNLESS(i + 1 < argc, "option ", a, " needs a value");
+      return argv[++i];
+    };
+    if (a == "--dds") o.config.vendor = ParseVendor(value());
+    else if (a == "--domain") o.config.domain_id = std::stoi(value());
+    else if (a == "--profile") o.config.network_profile = value();
+    else if (a == "--partition") o.config.partition = value();
+    else if (a == "--server") o.config.discovery_server = value();
+    else if (a == "--bind") o.config.tcp_address = value();
+    else if (a == "--count") o.count = std::stol(value());
+    else if (a == "--timeout") o.timeout = std::stod(value());
+    else if (a == "--wait") o.wait = std::stod(value());
+    else if (a == "--rate") o.rate = std::stod(value());
+    else if (a == "--readers") o.readers = std::stoi(value());
+    else if (a == "--quiet") o.quiet = true;
+    else if (a.rfind("--", 0) == 0) throw Error(util::StrCat("unknown option ", a));
+    else if (positional != nullptr) positional->push_back(a);
+    else throw Error(util::StrCat("unexpected argument ", a));
+  }
+  o.config.validate();
+  util::RequirePositive("options", "--timeout", o.timeout, "s");
+  util::RequireNonNegative("options", "--wait", o.wait, "s");
+  util::RequirePositive("options", "--rate", o.rate, "Hz");
+  return o;
+}
+
+int RunTopicsCommand(int argc, char** argv) {
+  CliOptions o;
+  try {
+    o = ParseCliOptions(argc, argv, nullptr);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "crewsim topics: %s\n", e.what());
+    return 2;
+  }
+  try {
+    Participant p(o.config);
+    std::vector<std::unique_ptr<ErasedReader>> readers;
+    for (msg::TypeId id : msg::AllTypeIds()) {
+      readers.push_back(std::make_unique<ErasedReader>(id, msg::GetTypeInfo(id).default_topic, nullptr));
+      p.wire_reader(*readers.back(), ObserverQos());
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.wait));
+    std::printf("%-16s %-24s %-16s %7s %8s %9s  (%s, domain %d, %s, %.1f s)\n", "TOPIC", "TYPE", "KEYS",
+                "WRITERS", "SAMPLES", "RATE_HZ", std::string(VendorName(o.config.vendor)).c_str(),
+                o.config.domain_id, o.config.network_profile.c_str(), o.wait);
+    for (const auto& r : readers) {
+      const msg::TypeInfo& info = msg::GetTypeInfo(r->type());
+      const ReaderStatus st = r->status();
+      std::printf("%-16s %-24s %-16s %7d %8llu %9.1f\n", info.default_topic, info.dds_type_name, info.keys,
+                  st.matched_writers, static_cast<unsigned long long>(st.samples),
+                  o.wait > 0 ? static_cast<double>(st.samples) / o.wait : 0.0);
+    }
+    readers.clear();
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "crewsim topics: %s\n", e.what());
+    return 2;
+  }
+}
+
+int RunEchoCommand(int argc, char** argv) {
+  CliOptions o;
+  std::vector<std::string> pos;
+  msg::TypeId type{};
+  try {
+    o = ParseCliOptions(argc, argv, &pos);
+    CREWSIM_THROW_UNLESS(pos.size() == 1, "usage: echo TOPIC [--dds fastdds|cyclonedds] [--domain N] "
+                                          "[--profile P] [--count N] [--timeout S]");
+    type = TypeIdForTopic(pos[0]);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "crewsim echo: %s\n", e.what());
+    return 2;
+  }
+  try {
+    Participant p(o.config);
+    const msg::TypeInfo& info = msg::GetTypeInfo(type);
+    std::mutex mutex;
+    std::atomic<long> printed{0};
+    ErasedReader reader(type, info.default_topic, [&](const void* s) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (printed.load() >= o.count) return;
+      msg::SampleHeader h = *info.header(const_cast<void*>(s));
+      const double latency_us = static_cast<double>(NowNs() - h.t_source_ns) * 1e-3;
+      if (!o.quiet) {
+        std::cout << "--- " << info.default_topic << " #" << printed.load() + 1 << " seq " << h.seq
+                  << " writer " << std::hex << h.writer_id << std::dec << " age " << std::fixed
+                  << std::setprecision(0) << latency_us << " us\n";
+        std::cout.unsetf(std::ios::fixed);
+        info.print_sample(std::cout, s);
+        std::cout.flush();
+      }
+      ++printed;
+    });
+    p.wire_reader(reader, Participant::TopicQos(info.default_topic));
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
+    while (printed.load() < o.count && std::chrono::steady_clock::now() < end) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    reader.shutdown();
+    const ReaderStatus st = reader.status();
+    std::fprintf(stderr, "crewsim echo: %ld samples printed, %llu received, %llu lost (%s)\n",
+                 printed.load(), static_cast<unsigned long long>(st.samples),
+                 static_cast<unsigned long long>(st.lost), std::string(VendorName(o.config.vendor)).c_str());
+    return printed.load() >= o.count ? 0 : 1;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "crewsim echo: %s\n", e.what());
+    return 2;
+  }
 }
 
 }  // namespace crewsim::transport

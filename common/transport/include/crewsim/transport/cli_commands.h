@@ -7,6 +7,8 @@
 //     Prints live samples of TOPIC (by topic name, e.g. rower_sample) until --count samples
 //     or --timeout seconds (default: 10 samples, 10 s).
 // Both return 0 on success, 1 on a timeout without data (echo), 2 on bad arguments.
+// The program must link crewsim::transport_backends (or one backend target) for --dds to
+// find a backend.
 #pragma once
 
 namespace crewsim::transport {
