@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <array>
 #include <vector>
 #include <chrono>
@@ -343,6 +344,37 @@ TEST(CycloneBackend, DisposeReachesNoValidSampleButKeepsReaderAlive) {
   ASSERT_TRUE(r->wait_for_samples(2, 5s));
   std::this_thread::sleep_for(100ms);
   EXPECT_EQ(r->status().samples, 2u);  // the dispose is not delivered as a sample
+}
+
+TEST(CycloneBackend, ReaderDestroyedDuringTrafficStopsCallbacks) {
+  Participant pw(Config(214));
+  Participant pr(Config(214));
+  Qos q;  // reliable keep-last 16
+  auto w = pw.create_writer<RowerSample>("cyc_churn", q);
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    for (int i = 0; !stop; ++i) {
+      w->write(Rower(1, static_cast<uint8_t>(1 + i % 8), i));
+      std::this_thread::sleep_for(200us);
+    }
+  });
+  uint64_t delivered = 0;
+  for (int round = 0; round < 20; ++round) {
+    std::atomic<uint64_t> calls{0};
+    {
+      auto r = pr.create_reader<RowerSample>(
+          "cyc_churn", q, [&](const RowerSample&) { calls.fetch_add(1); });
+      r->set_status_callback([&](StatusEvent, int64_t) { calls.fetch_add(1); });
+      std::this_thread::sleep_for(20ms);
+    }
+    const uint64_t at_destroy = calls.load();
+    std::this_thread::sleep_for(5ms);
+    EXPECT_EQ(calls.load(), at_destroy) << "callback after the reader was destroyed, round " << round;
+    delivered += at_destroy;
+  }
+  stop = true;
+  writer.join();
+  EXPECT_GT(delivered, 0u);
 }
 
 // --- A second process: the same binary, re-run with a filter and an environment flag.

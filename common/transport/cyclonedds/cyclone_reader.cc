@@ -56,6 +56,7 @@ CycloneReader::CycloneReader(dds_entity_t participant, dds_entity_t subscriber, 
 }
 
 CycloneReader::~CycloneReader() {
+  dds_set_listener(reader_, nullptr);  // no status events from here on (waits for one in progress)
   stop_ = true;
   dds_set_guardcondition(stop_cond_, true);
   if (thread_.joinable()) thread_.join();

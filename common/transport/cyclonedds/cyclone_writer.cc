@@ -51,7 +51,9 @@ CycloneWriter::CycloneWriter(dds_entity_t participant, dds_entity_t publisher, d
 }
 
 CycloneWriter::~CycloneWriter() {
-  // dds_delete waits for a listener callback in progress, so `this` outlives them.
+  // Detach the listener first (waits for a callback in progress), so no status event
+  // reaches the neutral WriterBase while it is being destroyed; then delete.
+  dds_set_listener(writer_, nullptr);
   dds_delete(writer_);
 }
 
