@@ -1,0 +1,181 @@
+// The launcher with /bin/sh children: output capture, exit codes, the stop
+// sequence, signal forwarding, no processes left behind.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "crewsim/race/launcher.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::race {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+ProcessSpec Sh(const std::string& name, const std::string& script, bool terminal = false) {
+  return ProcessSpec{name, {"/bin/sh", "-c", script}, terminal};
+}
+
+struct Captured {
+  std::mutex m;
+  std::vector<std::string> lines;
+  LauncherOptions Options() {
+    LauncherOptions o;
+    o.grace_s = 0.3;
+    o.term_grace_s = 0.3;
+    o.on_line = [this](const std::string& name, bool err, const std::string& line) {
+      std::lock_guard<std::mutex> lock(m);
+      lines.push_back(name + (err ? " ! " : " | ") + line);
+    };
+    return o;
+  }
+  bool Has(const std::string& l) {
+    std::lock_guard<std::mutex> lock(m);
+    for (const auto& x : lines)
+      if (x == l) return true;
+    return false;
+  }
+};
+
+double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// No process of the children's groups is left.
+void ExpectNoneLeft(const Launcher& l) {
+  for (const auto& s : l.Status()) {
+    EXPECT_NE(s.state, ProcState::kRunning) << s.name;
+    EXPECT_EQ(::kill(s.pid, 0), -1) << s.name << " pid " << s.pid << " still exists";
+    EXPECT_EQ(::kill(-s.pid, 0), -1) << s.name << " group " << s.pid << " still has processes";
+  }
+}
+
+TEST(Launcher, CapturesOutputWithPrefixAndExitCodes) {
+  Captured cap;
+  LauncherOptions o = cap.Options();
+  o.stop_on_failure = false;
+  int status_calls = 0;
+  o.on_status = [&](const std::vector<ProcessStatus>&) { ++status_calls; };
+  Launcher l(o);
+  l.Start({Sh("a", "echo hello; echo oops >&2; exit 0"), Sh("b", "printf 'no newline'; exit 3"),
+           Sh("c", "sleep 0.2; exit 1")});
+  EXPECT_EQ(l.Run(), 3);
+  EXPECT_TRUE(cap.Has("a | hello"));
+  EXPECT_TRUE(cap.Has("a ! oops"));
+  EXPECT_TRUE(cap.Has("b | no newline"));
+  const auto st = l.Status();
+  EXPECT_EQ(st[0].state, ProcState::kExited);
+  EXPECT_EQ(st[1].exit_code, 3);
+  EXPECT_EQ(st[2].exit_code, 1);
+  EXPECT_EQ(FormatStatus(st[1]), "b  exited 3");
+  EXPECT_GE(status_calls, 4);  // start + three exits
+  ExpectNoneLeft(l);
+}
+
+TEST(Launcher, CommandNotFoundIs127) {
+  Captured cap;
+  Launcher l(cap.Options());
+  l.Start({ProcessSpec{"x", {"/nonexistent/crewsim-nothing"}, false}});
+  EXPECT_EQ(l.Run(), 127);
+  EXPECT_THROW(l.Start({ProcessSpec{"", {"true"}, false}}), Error);
+  EXPECT_THROW(l.Start({ProcessSpec{"y", {}, false}}), Error);
+}
+
+TEST(Launcher, TerminalProcessEndsTheSession) {
+  Captured cap;
+  Launcher l(cap.Options());
+  const auto t0 = Clock::now();
+  l.Start({Sh("station", "exec sleep 30"), Sh("race", "sleep 0.2; echo finished; exit 0", true),
+           Sh("integrator", "sleep 30")});
+  EXPECT_EQ(l.Run(), 0);  // stopped by SIGINT: a clean stop
+  const double dt = Seconds(t0);
+  EXPECT_LT(dt, 0.2 + 0.3 + 1.5);  // well inside the SIGTERM step
+  EXPECT_TRUE(cap.Has("race | finished"));
+  const auto st = l.Status();
+  EXPECT_EQ(st[0].state, ProcState::kSignaled);
+  EXPECT_EQ(st[0].signal, SIGINT);
+  EXPECT_TRUE(st[0].stopped_by_launcher);
+  EXPECT_EQ(FormatStatus(st[0]), "station  killed by SIGINT (stopped)");
+  ExpectNoneLeft(l);
+}
+
+TEST(Launcher, FailureStopsTheOthers) {
+  Captured cap;
+  Launcher l(cap.Options());
+  const auto t0 = Clock::now();
+  l.Start({Sh("ok", "exec sleep 30"), Sh("bad", "sleep 0.1; exit 4")});
+  EXPECT_EQ(l.Run(), 4);
+  EXPECT_LT(Seconds(t0), 2.0);
+  ExpectNoneLeft(l);
+}
+
+TEST(Launcher, ForwardsSigintToChildren) {
+  Captured cap;
+  Launcher l(cap.Options());
+  Launcher::InstallSignalHandlers(&l);
+  const std::string trap = "trap 'echo got-INT; exit 5' INT; echo ready; while :; do sleep 0.05; done";
+  l.Start({Sh("s1", trap), Sh("s2", trap)});
+  std::thread ctrl_c([&] {
+    while (!cap.Has("s1 | ready") || !cap.Has("s2 | ready")) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ::kill(::getpid(), SIGINT);  // as a terminal's Ctrl-C would
+  });
+  const auto t0 = Clock::now();
+  const int code = l.Run();
+  ctrl_c.join();
+  Launcher::InstallSignalHandlers(nullptr);
+  EXPECT_EQ(code, 5);
+  EXPECT_TRUE(cap.Has("s1 | got-INT"));
+  EXPECT_TRUE(cap.Has("s2 | got-INT"));
+  EXPECT_LT(Seconds(t0), 2.0);
+  ExpectNoneLeft(l);
+}
+
+TEST(Launcher, EscalatesToSigkillAndLeavesNoOrphans) {
+  Captured cap;
+  Launcher l(cap.Options());  // 0.3 s + 0.3 s grace
+  // Ignores SIGINT and SIGTERM (its sleeps inherit that); and one that leaves
+  // a background sleep behind in its group (background jobs ignore SIGINT).
+  l.Start({Sh("stubborn", "trap '' INT TERM; echo ready; while :; do sleep 0.05; done"),
+           Sh("parent", "sleep 30 & echo ready; wait")});
+  std::thread stop([&] {
+    while (!cap.Has("stubborn | ready") || !cap.Has("parent | ready"))
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    l.RequestStop();
+  });
+  const auto t0 = Clock::now();
+  const int code = l.Run();
+  stop.join();
+  const double dt = Seconds(t0);
+  EXPECT_EQ(code, 128 + SIGKILL);
+  const auto st = l.Status();
+  EXPECT_EQ(st[0].signal, SIGKILL);
+  EXPECT_GT(dt, 0.55);  // SIGINT, 0.3 s, SIGTERM, 0.3 s, SIGKILL
+  EXPECT_LT(dt, 3.0);
+  ExpectNoneLeft(l);
+}
+
+TEST(Launcher, SecondStopRequestSkipsAhead) {
+  Captured cap;
+  LauncherOptions o = cap.Options();
+  o.grace_s = 20.0;
+  o.term_grace_s = 20.0;
+  Launcher l(o);
+  l.Start({Sh("stubborn", "trap '' INT TERM; echo ready; while :; do sleep 0.05; done")});
+  std::thread stop([&] {
+    while (!cap.Has("stubborn | ready")) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 3; ++i) {
+      l.RequestStop();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  const auto t0 = Clock::now();
+  EXPECT_EQ(l.Run(), 128 + SIGKILL);
+  stop.join();
+  EXPECT_LT(Seconds(t0), 2.0);
+  ExpectNoneLeft(l);
+}
+
+}  // namespace
+}  // namespace crewsim::race
