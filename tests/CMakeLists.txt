@@ -39,3 +39,8 @@ endif()
 if(TARGET crewsim::transport)
   crewsim_add_gtests(transport LIBS crewsim::transport crewsim::transport_backends)
 endif()
+if(TARGET transport_test_netns AND TARGET crewsim-dds-tools)
+  target_compile_definitions(transport_test_netns PRIVATE
+    CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")
+  add_dependencies(transport_test_netns crewsim-dds-tools)
+endif()

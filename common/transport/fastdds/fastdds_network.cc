@@ -101,11 +101,16 @@ dds::DomainParticipantQos MakeParticipantQos(const ParticipantConfig& config) {
     const auto [host, port] = SplitHostPort(
         config.discovery_server.empty() ? std::string("127.0.0.1:11811") : config.discovery_server);
     auto tcp = TcpTransport(qos);
-    const std::string bind = config.tcp_address.empty() ? std::string("127.0.0.1") : config.tcp_address;
+    // Bind address: ParticipantConfig::tcp_address, else the server's own address (server),
+    // else loopback (client).
+    const bool is_server = config.network_profile == "discovery_server_host";
+    const std::string bind = !config.tcp_address.empty() ? config.tcp_address
+                             : is_server                 ? host
+                                                         : std::string("127.0.0.1");
     tcp->interfaceWhiteList.clear();
     tcp->interfaceWhiteList.push_back(bind);
     tcp->listening_ports.clear();
-    if (config.network_profile == "discovery_server_host") {
+    if (is_server) {
       // The server: well-known prefix, metatraffic on host:port.
       builtin.discovery_config.discoveryProtocol = rtps::DiscoveryProtocol_t::SERVER;
       std::istringstream(kServerPrefix) >> qos.wire_protocol().prefix;

@@ -1,0 +1,150 @@
+// Multi-host test: three network namespaces (hosts a, b, c) joined by veth pairs to a
+// bridge in a fourth (the "switch"), all created by this test and removed after it.
+// Runs crewsim-dds-tools processes inside the namespaces with the LAN profile (multicast
+// discovery, both vendors) and the Discovery Server over TCP profile (Fast DDS).
+// Needs root and `ip netns`; otherwise every test is skipped with the reason printed.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "transport_test_util.h"
+
+#ifndef CREWSIM_DDS_TOOLS
+#error "CREWSIM_DDS_TOOLS must name the crewsim-dds-tools executable"
+#endif
+
+namespace crewsim::transport {
+namespace {
+
+// Subnet used only inside the namespaces this test creates.
+constexpr const char* kSubnet = "10.231.7.";
+
+int Sh(const std::string& script) {
+  const int rc = std::system(("bash -c '" + script + "'").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 255;
+}
+
+class NetNs : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (::geteuid() != 0) {
+      skip_reason_ = "not root: creating network namespaces needs CAP_NET_ADMIN";
+      return;
+    }
+    if (Sh("command -v ip >/dev/null && ip netns list >/dev/null 2>&1") != 0) {
+      skip_reason_ = "`ip netns` is not available";
+      return;
+    }
+    prefix_ = "csnet" + std::to_string(::getpid());
+    std::ostringstream s;
+    s << "set -e; ip netns add " << Ns("sw") << "; ip -n " << Ns("sw") << " link add br0 type bridge;"
+      << " ip -n " << Ns("sw") << " link set br0 type bridge mcast_snooping 0;"
+      << " ip -n " << Ns("sw") << " link set br0 up;";
+    int host = 1;
+    for (const char* h : {"a", "b", "c"}) {
+      s << " ip netns add " << Ns(h) << ";"
+        << " ip -n " << Ns(h) << " link add eth0 type veth peer name p" << h << " netns " << Ns("sw") << ";"
+        << " ip -n " << Ns("sw") << " link set p" << h << " master br0 up;"
+        << " ip -n " << Ns(h) << " addr add " << kSubnet << host << "/24 dev eth0;"
+        << " ip -n " << Ns(h) << " link set eth0 multicast on up;"
+        << " ip -n " << Ns(h) << " link set lo up;"
+        << " ip -n " << Ns(h) << " route add 224.0.0.0/4 dev eth0;";
+      ++host;
+    }
+    if (Sh(s.str()) != 0) {
+      skip_reason_ = "could not create the namespaces (no CAP_SYS_ADMIN in this container?)";
+      TearDownTestSuite();
+      return;
+    }
+    // Connectivity check across the bridge, bounded.
+    // (no ping on minimal images: a TCP connect to a closed port must be *refused*, which
+    // proves the packet crossed the bridge and back.)
+    if (Sh("ip netns exec " + Ns("a") + " timeout 3 bash -c \"echo >/dev/tcp/" + kSubnet +
+           "3/9\" 2>&1 | grep -q refused") != 0) {
+      skip_reason_ = "namespaces created but the bridge does not forward";
+    }
+  }
+  static void TearDownTestSuite() {
+    if (prefix_.empty()) return;
+    Sh("for n in sw a b c; do ip netns del " + prefix_ + "$n 2>/dev/null; done; true");
+  }
+  void SetUp() override {
+    if (!skip_reason_.empty()) GTEST_SKIP() << skip_reason_;
+  }
+  static std::string Ns(const std::string& h) { return prefix_ + h; }
+  static std::string Tool(const std::string& h) {
+    return "ip netns exec " + Ns(h) + " " + CREWSIM_DDS_TOOLS + " ";
+  }
+  static std::string Ip(int host) { return kSubnet + std::to_string(host); }
+
+  static std::string prefix_;
+  static std::string skip_reason_;
+  testing::ShmGuard shm_;
+};
+std::string NetNs::prefix_;
+std::string NetNs::skip_reason_;
+
+std::string NetNsTool(const std::string& h) {
+  return "ip netns exec csnet" + std::to_string(::getpid()) + h + " " + CREWSIM_DDS_TOOLS + " ";
+}
+
+std::string NetNsTool(const std::string& h);
+
+// Two readers (b, c) of different vendors, one writer (a); every process bounded by --timeout.
+int RunLan(const std::string& pub_vendor, int domain) {
+  const std::string d = " --domain " + std::to_string(domain) + " --profile lan ";
+  std::ostringstream s;
+  s << NetNsTool("b") << "echo rower_sample --dds cyclonedds" << d << "--count 20 --timeout 25 --quiet & pb=$!;"
+    << NetNsTool("c") << "echo rower_sample --dds fastdds" << d << "--count 20 --timeout 25 --quiet & pc=$!;"
+    << "sleep 1;"
+    << NetNsTool("a") << "pub rower_sample --dds " << pub_vendor << d
+    << "--count 150 --rate 50 --readers 2 --timeout 15; rp=$?;"
+    << "wait $pb; rb=$?; wait $pc; rc=$?; echo \"pub=$rp cyclone_reader=$rb fast_reader=$rc\";"
+    << "exit $((rp | rb | rc))";
+  return Sh(s.str());
+}
+
+TEST_F(NetNs, LanProfileFastWriterToBothVendors) {
+  EXPECT_EQ(RunLan("fastdds", testing::DomainFor(60)), 0);
+}
+
+TEST_F(NetNs, LanProfileCycloneWriterToBothVendors) {
+  EXPECT_EQ(RunLan("cyclonedds", testing::DomainFor(61)), 0);
+}
+
+// Discovery Server over TCP: server on host a; clients on b (reader) and c (writer), with
+// no multicast: discovery goes through the server, data flows client to client over TCP.
+TEST_F(NetNs, DiscoveryServerOverTcp) {
+  const std::string d = " --domain " + std::to_string(testing::DomainFor(62)) + " ";
+  const std::string server = Ip(1) + ":11811";
+  std::ostringstream s;
+  s << NetNsTool("a") << "discovery-server --server " << server << d << "--timeout 30 & ps=$!;"
+    << "sleep 1;"
+    << NetNsTool("b") << "echo rower_sample --dds fastdds --profile discovery_server --server " << server
+    << " --bind " << Ip(2) << d << "--count 20 --timeout 25 --quiet & pb=$!;"
+    << NetNsTool("c") << "pub rower_sample --dds fastdds --profile discovery_server --server " << server
+    << " --bind " << Ip(3) << d << "--count 150 --rate 50 --readers 1 --timeout 20; rp=$?;"
+    << "wait $pb; rb=$?; kill $ps; wait $ps; echo \"pub=$rp reader=$rb\"; exit $((rp | rb))";
+  EXPECT_EQ(Sh(s.str()), 0);
+}
+
+// Without the server nothing is discovered: the clients really use it.
+TEST_F(NetNs, DiscoveryServerClientsWithoutServerDoNotMatch) {
+  const std::string d = " --domain " + std::to_string(testing::DomainFor(63)) + " ";
+  const std::string server = Ip(1) + ":11811";
+  std::ostringstream s;
+  s << NetNsTool("b") << "echo rower_sample --dds fastdds --profile discovery_server --server " << server
+    << " --bind " << Ip(2) << d << "--count 1 --timeout 4 --quiet & pb=$!;"
+    << NetNsTool("c") << "pub rower_sample --dds fastdds --profile discovery_server --server " << server
+    << " --bind " << Ip(3) << d << "--count 100 --rate 50;"
+    << "wait $pb; exit $?";
+  EXPECT_EQ(Sh(s.str()), 1) << "echo must time out (exit 1) when no server runs";
+}
+
+}  // namespace
+}  // namespace crewsim::transport
