@@ -1,6 +1,6 @@
 add_subdirectory(util)
 add_subdirectory(physics)
-foreach(dir config sim transport race)
+foreach(dir config sim transport race session)
   if(dir STREQUAL "transport" AND NOT CREWSIM_BUILD_TRANSPORT)
     continue()
   endif()
