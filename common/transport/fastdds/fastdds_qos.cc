@@ -14,6 +14,8 @@ constexpr double kMaxBlockingTime = 2.0;  // s
 // Instances a reader or writer may hold (Fast DDS needs finite limits when max_samples is
 // finite): 8 seats x 8 boats x 16 races, or 1024 processes on the status topic.
 constexpr int32_t kMaxInstances = 1024;
+constexpr double kHeartbeatPeriod = 0.05;     // s
+constexpr double kNackResponseDelay = 0.001;  // s
 
 eprosima::fastrtps::Duration_t ToDuration(double seconds) {
   if (seconds <= 0.0) return eprosima::fastrtps::c_TimeInfinite;
@@ -92,6 +94,11 @@ dds::DataWriterQos MapWriterQos(const Qos& qos) {
   dds::DataWriterQos out = dds::DATAWRITER_QOS_DEFAULT;
   MapCommon(qos, out);
   out.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
+  // Reliable protocol timing (not a DDS policy, but never left at the 3 s default
+  // heartbeat: a KEEP_ALL writer whose history is full waits for the ACKNACK that answers a
+  // heartbeat, so the period bounds the throughput after a stall).
+  out.reliable_writer_qos().times.heartbeatPeriod = ToDuration(kHeartbeatPeriod);
+  out.reliable_writer_qos().times.nackResponseDelay = ToDuration(kNackResponseDelay);
   // Classic CDR only (fastcdr 1.x); Cyclone reads XCDR1 (DEPENDENCIES.md 2).
   out.representation().m_value.clear();
   out.representation().m_value.push_back(dds::XCDR_DATA_REPRESENTATION);

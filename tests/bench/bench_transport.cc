@@ -1,0 +1,202 @@
+// Transport benchmark: one-way latency (p50/p99/max) and sustained rower samples/s into
+// one reader, for every writer/reader vendor pair built, in one run, on the loopback
+// profile, writer and reader in SEPARATE processes (in one process both vendors take
+// intra-process shortcuts that a crew session never sees).
+//   bench_transport [--latency-samples N] [--seconds S] [--domain D]
+// For each pair the main process spawns itself as the reader (--child-reader VENDOR) and
+// is the writer:
+//  * latency: RowerSample with the rower_sample QoS from deploy/qos/topics.yaml (no
+//    deadline) at 1 kHz (spacing far above the latency, so no queueing); the reader
+//    stamps arrival - header.t_source_ns (CLOCK_REALTIME, same host); 200 warm-up samples;
+//  * throughput: reliable KEEP_ALL, 8 seat instances, one writer thread writing as fast
+//    as the history allows for S seconds; rate = received / (first .. last arrival).
+// Results: a markdown table on stdout.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "crewsim/transport/participant.h"
+#include "crewsim/util/check.h"
+
+namespace {
+
+using namespace crewsim;
+using namespace crewsim::transport;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWarmup = 200;
+
+struct Options {
+  int latency_samples = 5000;
+  double seconds = 3.0;
+  int domain = 210;
+  std::string child_reader;  // vendor name when this process is the reader
+};
+
+ParticipantConfig Config(Vendor v, int domain, const char* name) {
+  ParticipantConfig c;
+  c.vendor = v;
+  c.domain_id = domain;
+  c.network_profile = "loopback";
+  c.name = name;
+  return c;
+}
+
+Qos LatencyQos() {
+  Qos q = Participant::TopicQos("rower_sample");
+  q.deadline = 0.0;
+  return q;
+}
+Qos ThroughputQos() {
+  Qos q = Participant::TopicQos("rower_sample");
+  q.history = Qos::History::kKeepAll;
+  q.deadline = 0.0;
+  return q;
+}
+
+msg::RowerSample Sample() {
+  msg::RowerSample s;
+  s.boat_id = 1;
+  s.seat = 1;
+  s.oar_count = 2;
+  s.alpha = {0.1, 0.1};
+  s.phi = {-0.8, 0.8};
+  s.F_handle = {300.0, 300.0};
+  s.valid = msg::kRowerValidOar0 | msg::kRowerValidOar1;
+  return s;
+}
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
+}
+
+// The reader process: prints one line "RESULT p50 p99 max n_lat tp_received tp_lost tp_rate".
+int RunReader(const Options& o) {
+  Participant p(Config(ParseVendor(o.child_reader), o.domain, "bench-reader"));
+  std::mutex m;
+  std::vector<double> lat;
+  lat.reserve(static_cast<size_t>(o.latency_samples) + 16);
+  auto rl = p.create_reader<msg::RowerSample>("bench_latency", LatencyQos(), [&](const msg::RowerSample& s) {
+    const int64_t now = NowNs();
+    if (s.header.seq <= kWarmup) return;
+    std::lock_guard<std::mutex> lock(m);
+    lat.push_back(static_cast<double>(now - s.header.t_source_ns) * 1e-3);
+  });
+  std::atomic<uint64_t> received{0};
+  std::atomic<int64_t> first{0}, last{0};
+  auto rt = p.create_reader<msg::RowerSample>("bench_throughput", ThroughputQos(), [&](const msg::RowerSample&) {
+    const int64_t now = Clock::now().time_since_epoch().count();
+    if (received++ == 0) first = now;
+    last = now;
+  });
+  // Ends 1.5 s after the throughput stream stops (bounded overall).
+  const auto deadline = Clock::now() + std::chrono::duration<double>(60.0 + o.seconds + o.latency_samples * 1e-3);
+  while (Clock::now() < deadline) {
+    std::this_thread::sleep_for(100ms);
+    if (received.load() > 0 &&
+        Clock::now().time_since_epoch().count() - last.load() > std::chrono::nanoseconds(1500ms).count()) {
+      break;
+    }
+  }
+  const double span = static_cast<double>(last.load() - first.load()) * 1e-9;
+  std::lock_guard<std::mutex> lock(m);
+  std::printf("RESULT %.1f %.1f %.1f %zu %llu %llu %.0f\n", Percentile(lat, 0.5), Percentile(lat, 0.99),
+              lat.empty() ? 0.0 : *std::max_element(lat.begin(), lat.end()), lat.size(),
+              static_cast<unsigned long long>(received.load()),
+              static_cast<unsigned long long>(rt->status().lost),
+              span > 0 ? static_cast<double>(received.load()) / span : 0.0);
+  std::fflush(stdout);
+  return 0;
+}
+
+// The writer side of one pair (this process) with the reader in a child process.
+void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& o) {
+  const std::string cmd = std::string(self) + " --child-reader " + std::string(VendorName(rv)) + " --domain " +
+                          std::to_string(domain) + " --latency-samples " + std::to_string(o.latency_samples) +
+                          " --seconds " + std::to_string(o.seconds);
+  FILE* child = ::popen(cmd.c_str(), "r");
+  CREWSIM_THROW_UNLESS(child != nullptr, "cannot start ", cmd);
+  uint64_t sent = 0;
+  {
+    Participant p(Config(wv, domain, "bench-writer"));
+    auto wl = p.create_writer<msg::RowerSample>("bench_latency", LatencyQos());
+    auto wt = p.create_writer<msg::RowerSample>("bench_throughput", ThroughputQos());
+    CREWSIM_THROW_UNLESS(wl->wait_for_readers(1, 20s) && wt->wait_for_readers(1, 20s), "reader did not match");
+    std::this_thread::sleep_for(1s);  // both sides have discovered each other
+    msg::RowerSample s = Sample();
+    auto next = Clock::now();
+    for (int k = 0; k < kWarmup + o.latency_samples; ++k) {
+      s.header.t_source_ns = 0;
+      wl->write(s);
+      next += 1ms;
+      std::this_thread::sleep_until(next);
+    }
+    std::this_thread::sleep_for(500ms);
+    const auto end = Clock::now() + std::chrono::duration<double>(o.seconds);
+    while (Clock::now() < end) {
+      s.seat = static_cast<uint8_t>(1 + sent % 8);
+      s.header.t_source_ns = 0;
+      wt->write(s);
+      ++sent;
+    }
+    std::this_thread::sleep_for(3s);  // keep the writer for retransmissions
+  }
+  char line[256] = {0};
+  double p50 = 0, p99 = 0, mx = 0, rate = 0;
+  size_t n = 0;
+  unsigned long long recv = 0, lost = 0;
+  bool ok = false;
+  while (std::fgets(line, sizeof(line), child) != nullptr) {
+    if (std::sscanf(line, "RESULT %lf %lf %lf %zu %llu %llu %lf", &p50, &p99, &mx, &n, &recv, &lost, &rate) == 7) {
+      ok = true;
+    }
+  }
+  ::pclose(child);
+  CREWSIM_THROW_UNLESS(ok, "reader process gave no result");
+  std::printf("| %s -> %s | %.0f | %.0f | %.0f | %zu / %d | %.0f | %llu | %llu | %llu |\n",
+              std::string(VendorName(wv)).c_str(), std::string(VendorName(rv)).c_str(), p50, p99, mx, n,
+              o.latency_samples, rate, static_cast<unsigned long long>(sent), recv, lost);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--latency-samples")) o.latency_samples = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--seconds")) o.seconds = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--domain")) o.domain = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--child-reader")) o.child_reader = argv[i + 1];
+    else {
+      std::fprintf(stderr, "usage: bench_transport [--latency-samples N] [--seconds S] [--domain D]\n");
+      return 2;
+    }
+  }
+  try {
+    if (!o.child_reader.empty()) return RunReader(o);
+    std::printf("| writer -> reader (2 processes) | latency p50 (us) | p99 (us) | max (us) | latency samples "
+                "received | samples/s (KEEP_ALL) | sent | received | lost |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    int d = o.domain;
+    const std::vector<Vendor> vendors = AvailableVendors();
+    for (Vendor wv : vendors) {
+      for (Vendor rv : vendors) RunPair(argv[0], wv, rv, d++, o);
+    }
+  } catch (const crewsim::Error& e) {
+    std::fprintf(stderr, "bench_transport: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
