@@ -1,7 +1,7 @@
 // Cyclone DDS backend tests beyond the vendor-parameterised conformance suite:
 // the explicit QoS mapping (read back with dds_qget_*), the errors the backend must
 // throw, and loopback behaviour (burst without loss, late joiners, deadline,
-// liveliness, partitions, a second process). Domain ids 200..215 belong to this file (transport_test_util.h DomainFor() uses 2..199).
+// liveliness, partitions, a second process). Domain ids 200..216 belong to this file (transport_test_util.h DomainFor() uses 2..199).
 #include <dds/dds.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -377,31 +377,43 @@ TEST(CycloneBackend, ReaderDestroyedDuringTrafficStopsCallbacks) {
   EXPECT_GT(delivered, 0u);
 }
 
-// --- A second process: the same binary, re-run with a filter and an environment flag.
+// --- A second process: the same binary, re-run with a filter and an environment flag
+// "<writer vendor>:<domain>" telling ChildWriter what to do.
 
 constexpr const char* kChildEnv = "CREWSIM_CYCLONE_TEST_CHILD";
 
 TEST(CycloneBackend, ChildWriter) {
-  if (std::getenv(kChildEnv) == nullptr) GTEST_SKIP() << "run by SecondProcessBurst";
-  Participant p(Config(211));
+  const char* role = std::getenv(kChildEnv);
+  if (role == nullptr) GTEST_SKIP() << "run by the SecondProcess* tests";
+  const std::string r(role);
+  ParticipantConfig c = Config(std::stoi(r.substr(r.find(':') + 1)));
+  c.vendor = ParseVendor(r.substr(0, r.find(':')));
+  Participant p(c);
   auto w = p.create_writer<RowerSample>("cyc_proc", ReliableKeepAll());
-  ASSERT_TRUE(w->wait_for_readers(1, 10s));
+  ASSERT_TRUE(w->wait_for_readers(1, 15s));
+  std::this_thread::sleep_for(500ms);  // let the reader's side finish discovering us
   for (int i = 0; i < 10000; ++i) w->write(Rower(7, static_cast<uint8_t>(1 + i % 8), i));
   std::this_thread::sleep_for(3s);  // let the reader acknowledge before the writer goes
 }
 
-TEST(CycloneBackend, SecondProcessBurst) {
-  Participant p(Config(211));
+/// Reader of `reader_vendor` here, a 10,000-sample burst from a child process writing
+/// with `writer_vendor`; returns the seconds from spawn to the last sample.
+void SecondProcessBurst(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  ParticipantConfig c = Config(domain);
+  c.vendor = reader_vendor;
+  Participant p(c);
   auto r = p.create_reader<RowerSample>("cyc_proc", ReliableKeepAll());
   std::string self = "/proc/self/exe";
   std::string filter = "--gtest_filter=CycloneBackend.ChildWriter";
   char* argv[] = {self.data(), filter.data(), nullptr};
-  setenv(kChildEnv, "1", 1);
+  const std::string role = std::string(VendorName(writer_vendor)) + ":" + std::to_string(domain);
+  setenv(kChildEnv, role.c_str(), 1);
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv, environ), 0);
+  const int spawned = posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv, environ);
   unsetenv(kChildEnv);
+  ASSERT_EQ(spawned, 0);
   const auto t0 = std::chrono::steady_clock::now();
-  const bool all = r->wait_for_samples(10000, 30s);
+  const bool all = r->wait_for_samples(10000, 40s);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   int status = 0;
   waitpid(pid, &status, 0);
@@ -410,10 +422,24 @@ TEST(CycloneBackend, SecondProcessBurst) {
   const ReaderStatus st = r->status();
   EXPECT_EQ(st.samples, 10000u);
   EXPECT_EQ(st.lost, 0u);
-  RecordProperty("spawn_to_last_sample_s", std::to_string(s));
-  std::printf("second process: %llu samples, lost %llu, %.3f s from spawn to the last sample\n",
+  ::testing::Test::RecordProperty("spawn_to_last_sample_s", std::to_string(s));
+  std::printf("second process %s -> %s: %llu samples, lost %llu, %.3f s from spawn to the last sample\n",
+              std::string(VendorName(writer_vendor)).c_str(), std::string(VendorName(reader_vendor)).c_str(),
               static_cast<unsigned long long>(st.samples), static_cast<unsigned long long>(st.lost), s);
 }
+
+TEST(CycloneBackend, SecondProcessBurst) {
+  SecondProcessBurst(Vendor::kCycloneDds, Vendor::kCycloneDds, 211);
+}
+
+#ifdef CREWSIM_HAVE_FASTDDS
+TEST(CycloneBackend, SecondProcessFastWriterToCycloneReader) {
+  SecondProcessBurst(Vendor::kFastDds, Vendor::kCycloneDds, 215);
+}
+TEST(CycloneBackend, SecondProcessCycloneWriterToFastReader) {
+  SecondProcessBurst(Vendor::kCycloneDds, Vendor::kFastDds, 216);
+}
+#endif
 
 // --- Against the Fast DDS backend in the same process (both on 127.0.0.1, no multicast).
 #ifdef CREWSIM_HAVE_FASTDDS
