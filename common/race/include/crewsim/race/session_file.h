@@ -1,0 +1,93 @@
+// A session file (deploy/sessions/*.yaml): everything `crewsim launch` starts
+// on one machine — the crews and where each seat's inputs come from, the
+// virtual opponents, the races, the DDS vendor, domain and network profile,
+// and the publication rates. The reference is docs/sessions.md.
+//
+// Loading validates the whole file: unknown keys, wrong types and bad values
+// are errors that name the file, the key and its line; a lane must name a
+// crew or an opponent, a boat races in at most one race, the seats listed
+// must match the boat class.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crewsim/config/crew_config.h"
+#include "crewsim/race/opponents.h"
+#include "crewsim/race/race_control.h"
+
+namespace crewsim::race {
+
+enum class DdsVendor { kFastDds, kCycloneDds };
+const char* DdsVendorName(DdsVendor v);
+/// "fastdds" or "cyclonedds"; throws otherwise.
+DdsVendor ParseDdsVendor(const std::string& s);
+
+/// Where a seat's inputs come from.
+enum class SeatInput {
+  kSynthetic,  ///< a synthetic rower in the station process
+  kRig,        ///< a recorded rig file replayed by the station
+  kLine,       ///< a live rig speaking the line protocol at `line` (host:port or a device)
+};
+
+struct SessionSeat {
+  config::SeatConfig body;      ///< name, height, mass, synthetic overrides, rig file
+  SeatInput input = SeatInput::kSynthetic;
+  std::string line;             ///< kLine: endpoint
+};
+
+struct SessionCrew {
+  std::string id;
+  int number = 0;               ///< boat id on DDS (1-based, crews then opponents in file order)
+  config::CrewConfig crew;      ///< line seats appear as synthetic here (their body is what counts)
+  std::vector<SessionSeat> seats;  ///< bow first
+};
+
+enum class OpponentKind { kPace, kGhost, kModel };
+const char* OpponentKindName(OpponentKind k);
+
+struct OpponentSpec {
+  std::string id;
+  int number = 0;               ///< boat id on DDS
+  OpponentKind kind = OpponentKind::kPace;
+  PaceBoatParams pace;          ///< kPace
+  std::string ghost_file;       ///< kGhost: absolute path of the recording (CSV of `crewsim simulate --out`)
+  config::CrewConfig model;     ///< kModel: its synthetic crew
+  double run_out_m = 50.0;      ///< kModel: m rowed past the line
+};
+
+struct SessionRates {
+  double seat_sample_hz = 100.0;  ///< station -> integrator (rigs sample at 50-100 Hz, deploy/qos/topics.yaml)
+  double boat_state_hz = 50.0;    ///< integrators and opponents -> race service and displays
+  double race_state_hz = 10.0;    ///< race service -> everyone
+  void validate() const;
+};
+
+struct SessionFile {
+  std::string path;             ///< absolute path of the file
+  std::string name;
+  DdsVendor vendor = DdsVendor::kFastDds;
+  int domain = 0;               ///< DDS domain id, 0..232
+  std::string network = "loopback";  ///< profile: deploy/network/<vendor>/<network>.xml
+  SessionRates rates;
+  std::vector<SessionCrew> crews;
+  std::vector<OpponentSpec> opponents;
+  std::vector<RaceParams> races;
+
+  const SessionCrew* FindCrew(const std::string& id) const;
+  const OpponentSpec* FindOpponent(const std::string& id) const;
+  /// The race a boat is in, or nullptr.
+  const RaceParams* RaceOf(const std::string& boat_id) const;
+};
+
+/// Loads and validates a session file. Relative paths (crew_file, rig_file,
+/// ghost file) are resolved against the file's folder.
+SessionFile LoadSessionFile(const std::string& path);
+/// The same from text; `path` names the file in messages and anchors relative paths.
+SessionFile ParseSessionText(const std::string& text, const std::string& path);
+
+/// The opponent a spec describes, for a race of `race_distance_m`.
+std::unique_ptr<Opponent> MakeOpponent(const OpponentSpec& spec, double race_distance_m);
+
+}  // namespace crewsim::race

@@ -1,0 +1,357 @@
+#include "crewsim/race/session_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "crewsim/physics/boat_class.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::race {
+namespace {
+
+using util::StrCat;
+namespace fs = std::filesystem;
+
+const std::set<std::string> kOverrideKeys = {"rate_spm",        "power_W",         "peak_force_N",
+                                             "drive_ratio",     "catch_angle_deg", "finish_angle_deg",
+                                             "variability",     "start_delay_s"};
+
+std::set<std::string> With(std::set<std::string> a, const std::set<std::string>& b) {
+  a.insert(b.begin(), b.end());
+  return a;
+}
+
+// Parsing context: the file, for messages and relative paths.
+struct Ctx {
+  std::string file;
+  fs::path folder;
+
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& msg) const {
+    const YAML::Mark m = at.Mark();
+    if (m.line >= 0) throw Error(StrCat("session file ", file, ", line ", m.line + 1, ": ", msg));
+    throw Error(StrCat("session file ", file, ": ", msg));
+  }
+  void Keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) const {
+    if (!map.IsMap()) Fail(map, StrCat(where, ": expected a mapping"));
+    for (const auto& kv : map) {
+      const auto key = kv.first.as<std::string>();
+      if (allowed.count(key) != 0) continue;
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      Fail(kv.first, StrCat(where, ": unknown key '", key, "' (expected one of: ", list, ")"));
+    }
+  }
+  double Num(const YAML::Node& map, const std::string& key, const std::string& where) const {
+    try {
+      return map[key].as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(map[key], StrCat(where, ".", key, ": must be a number, got '", map[key].Scalar(), "'"));
+    }
+  }
+  std::string Str(const YAML::Node& map, const std::string& key, const std::string& where) const {
+    if (!map[key]) Fail(map, StrCat(where, ": missing '", key, "'"));
+    if (!map[key].IsScalar()) Fail(map[key], StrCat(where, ".", key, ": must be a string"));
+    return map[key].as<std::string>();
+  }
+  std::string Path(const std::string& p) const {
+    const fs::path f(p);
+    return (f.is_absolute() ? f : folder / f).lexically_normal().string();
+  }
+  // Runs a validation and rethrows its error with the file and line.
+  template <typename F>
+  void Check(const YAML::Node& at, F&& f) const {
+    try {
+      f();
+    } catch (const Error& e) {
+      Fail(at, e.what());
+    }
+  }
+};
+
+void ReadOverrides(const Ctx& c, const YAML::Node& n, const std::string& where, config::SyntheticOverrides* o) {
+  auto opt = [&](const char* key, std::optional<double>* field) {
+    if (n[key]) *field = c.Num(n, key, where);
+  };
+  opt("rate_spm", &o->rate_spm);
+  opt("power_W", &o->power_W);
+  opt("peak_force_N", &o->peak_force_N);
+  opt("drive_ratio", &o->drive_ratio);
+  opt("catch_angle_deg", &o->catch_angle_deg);
+  opt("finish_angle_deg", &o->finish_angle_deg);
+  opt("variability", &o->variability);
+  opt("start_delay_s", &o->start_delay_s);
+}
+
+// A crew: `crew_file` (a crew file of `crewsim simulate`) or inline `boat`,
+// crew defaults and `seats`. `allow_live`: seats may be rig or line (crews);
+// model opponents are synthetic only.
+void ReadCrew(const Ctx& c, const YAML::Node& n, const std::string& where, bool allow_live,
+              config::CrewConfig* crew, std::vector<SessionSeat>* seats_out) {
+  if (n["crew_file"]) {
+    if (n["boat"] || n["seats"]) c.Fail(n, StrCat(where, ": give either 'crew_file' or 'boat' and 'seats', not both"));
+    c.Check(n["crew_file"], [&] { *crew = config::LoadCrewConfig(c.Path(n["crew_file"].as<std::string>())); });
+    for (const auto& s : crew->seats) {
+      SessionSeat ss;
+      ss.body = s;
+      ss.input = s.source == config::SeatSourceKind::kRig ? SeatInput::kRig : SeatInput::kSynthetic;
+      if (!allow_live && ss.input != SeatInput::kSynthetic) c.Fail(n, StrCat(where, ": a model crew has synthetic seats only"));
+      seats_out->push_back(ss);
+    }
+    return;
+  }
+  c.Check(n, [&] { crew->boat = physics::ParseBoatClass(c.Str(n, "boat", where)); });
+  if (n["cox_mass_kg"]) crew->cox_mass_kg = c.Num(n, "cox_mass_kg", where);
+  ReadOverrides(c, n, where, &crew->defaults);
+  const YAML::Node seats = n["seats"];
+  if (!seats || !seats.IsSequence()) c.Fail(n, StrCat(where, ": 'seats' must be a list, bow seat first"));
+  const int count = physics::SeatCount(crew->boat);
+  if (static_cast<int>(seats.size()) != count)
+    c.Fail(seats, StrCat(where, ".seats: a ", physics::BoatClassName(crew->boat), " has ", count,
+                         " seats but the list has ", seats.size()));
+  const std::set<std::string> keys = With({"name", "height_m", "mass_kg", "source", "rig_file", "line"}, kOverrideKeys);
+  for (std::size_t i = 0; i < seats.size(); ++i) {
+    const YAML::Node s = seats[i];
+    const std::string sw = StrCat(where, ".seats[", i + 1, "]");
+    c.Keys(s, keys, sw);
+    SessionSeat seat;
+    seat.body.name = s["name"] ? s["name"].as<std::string>() : StrCat("seat ", i + 1);
+    if (s["height_m"]) seat.body.height_m = c.Num(s, "height_m", sw);
+    if (s["mass_kg"]) seat.body.mass_kg = c.Num(s, "mass_kg", sw);
+    c.Check(s, [&] {
+      util::RequireInRange(sw, "height_m", seat.body.height_m, 1.4, 2.2, "m");
+      util::RequireInRange(sw, "mass_kg", seat.body.mass_kg, 40.0, 150.0, "kg");
+    });
+    const std::string source = s["source"] ? s["source"].as<std::string>() : "synthetic";
+    if (source == "synthetic") {
+      seat.input = SeatInput::kSynthetic;
+    } else if (source == "rig" && allow_live) {
+      seat.input = SeatInput::kRig;
+      seat.body.source = config::SeatSourceKind::kRig;
+      seat.body.rig_file = c.Path(c.Str(s, "rig_file", sw + " (source rig)"));
+    } else if (source == "line" && allow_live) {
+      seat.input = SeatInput::kLine;
+      seat.line = c.Str(s, "line", sw + " (source line)");
+    } else {
+      c.Fail(s["source"], StrCat(sw, ".source: '", source, "' is not ",
+                                 allow_live ? "'synthetic', 'rig' or 'line'" : "'synthetic' (a model crew)"));
+    }
+    if (s["rig_file"] && seat.input != SeatInput::kRig) c.Fail(s["rig_file"], StrCat(sw, ".rig_file: only for source rig"));
+    if (s["line"] && seat.input != SeatInput::kLine) c.Fail(s["line"], StrCat(sw, ".line: only for source line"));
+    ReadOverrides(c, s, sw, &seat.body.synthetic);
+    crew->seats.push_back(seat.body);
+    seats_out->push_back(seat);
+  }
+}
+
+}  // namespace
+
+const char* DdsVendorName(DdsVendor v) { return v == DdsVendor::kFastDds ? "fastdds" : "cyclonedds"; }
+
+DdsVendor ParseDdsVendor(const std::string& s) {
+  if (s == "fastdds") return DdsVendor::kFastDds;
+  if (s == "cyclonedds") return DdsVendor::kCycloneDds;
+  throw Error(StrCat("DDS vendor '", s, "' is not 'fastdds' or 'cyclonedds'"));
+}
+
+const char* OpponentKindName(OpponentKind k) {
+  switch (k) {
+    case OpponentKind::kPace: return "pace";
+    case OpponentKind::kGhost: return "ghost";
+    case OpponentKind::kModel: return "model";
+  }
+  return "?";
+}
+
+void SessionRates::validate() const {
+  util::RequireInRange("rates", "seat_sample_hz", seat_sample_hz, 10.0, 1000.0, "Hz");
+  util::RequireInRange("rates", "boat_state_hz", boat_state_hz, 1.0, 1000.0, "Hz");
+  util::RequireInRange("rates", "race_state_hz", race_state_hz, 0.5, 100.0, "Hz");
+}
+
+const SessionCrew* SessionFile::FindCrew(const std::string& id) const {
+  for (const auto& c : crews)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+const OpponentSpec* SessionFile::FindOpponent(const std::string& id) const {
+  for (const auto& o : opponents)
+    if (o.id == id) return &o;
+  return nullptr;
+}
+
+const RaceParams* SessionFile::RaceOf(const std::string& boat_id) const {
+  for (const auto& r : races)
+    for (const auto& b : r.lanes)
+      if (b == boat_id) return &r;
+  return nullptr;
+}
+
+SessionFile LoadSessionFile(const std::string& path) {
+  std::ifstream in(path);
+  CREWSIM_THROW_UNLESS(in.good(), "session file ", path, ": cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseSessionText(ss.str(), path);
+}
+
+SessionFile ParseSessionText(const std::string& text, const std::string& path) {
+  Ctx c{path, fs::absolute(path).parent_path()};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(StrCat("session file ", path, ", line ", e.mark.line + 1, ": YAML error: ", e.msg));
+  }
+  if (!root.IsMap()) throw Error(StrCat("session file ", path, ": expected a mapping with 'session', 'crews', 'races'"));
+  c.Keys(root, {"session", "dds", "rates", "crews", "opponents", "races"}, "session");
+  SessionFile s;
+  s.path = fs::absolute(path).lexically_normal().string();
+  s.name = c.Str(root, "session", "session");
+
+  if (const YAML::Node d = root["dds"]) {
+    c.Keys(d, {"vendor", "domain", "network"}, "dds");
+    if (d["vendor"]) c.Check(d["vendor"], [&] { s.vendor = ParseDdsVendor(d["vendor"].as<std::string>()); });
+    if (d["domain"]) {
+      const double dom = c.Num(d, "domain", "dds");
+      if (dom != static_cast<double>(static_cast<int>(dom)) || dom < 0 || dom > 232)
+        c.Fail(d["domain"], StrCat("dds.domain = ", dom, ": must be an integer in [0, 232]"));
+      s.domain = static_cast<int>(dom);
+    }
+    if (d["network"]) s.network = c.Str(d, "network", "dds");
+    if (s.network != "loopback" && s.network != "lan" && s.network != "discovery_server")
+      c.Fail(d["network"], StrCat("dds.network: '", s.network, "' is not loopback, lan or discovery_server"));
+  }
+  if (const YAML::Node r = root["rates"]) {
+    c.Keys(r, {"seat_sample_hz", "boat_state_hz", "race_state_hz"}, "rates");
+    if (r["seat_sample_hz"]) s.rates.seat_sample_hz = c.Num(r, "seat_sample_hz", "rates");
+    if (r["boat_state_hz"]) s.rates.boat_state_hz = c.Num(r, "boat_state_hz", "rates");
+    if (r["race_state_hz"]) s.rates.race_state_hz = c.Num(r, "race_state_hz", "rates");
+    c.Check(r, [&] { s.rates.validate(); });
+  }
+
+  std::map<std::string, YAML::Node> boat_nodes;  // every boat id, for duplicate checks
+  int number = 0;
+  auto new_boat = [&](const YAML::Node& n, const std::string& where) {
+    const std::string id = c.Str(n, "id", where);
+    if (id.empty()) c.Fail(n, StrCat(where, ".id: must not be empty"));
+    if (boat_nodes.count(id) != 0)
+      c.Fail(n["id"], StrCat(where, ".id: boat '", id, "' is defined twice (first at line ",
+                             boat_nodes[id].Mark().line + 1, ")"));
+    boat_nodes[id] = n;
+    return id;
+  };
+
+  const YAML::Node crews = root["crews"];
+  if (crews && !crews.IsSequence()) c.Fail(crews, "crews: must be a list");
+  for (std::size_t i = 0; crews && i < crews.size(); ++i) {
+    const YAML::Node n = crews[i];
+    const std::string where = StrCat("crews[", i + 1, "]");
+    c.Keys(n, With({"id", "boat", "cox_mass_kg", "crew_file", "seats"}, kOverrideKeys), where);
+    SessionCrew crew;
+    crew.id = new_boat(n, where);
+    crew.number = ++number;
+    ReadCrew(c, n, StrCat("crew '", crew.id, "'"), true, &crew.crew, &crew.seats);
+    s.crews.push_back(std::move(crew));
+  }
+
+  const YAML::Node opps = root["opponents"];
+  if (opps && !opps.IsSequence()) c.Fail(opps, "opponents: must be a list");
+  for (std::size_t i = 0; opps && i < opps.size(); ++i) {
+    const YAML::Node n = opps[i];
+    const std::string where = StrCat("opponents[", i + 1, "]");
+    if (!n.IsMap()) c.Fail(n, where + ": expected a mapping");
+    OpponentSpec o;
+    o.id = new_boat(n, where);
+    o.number = ++number;
+    const std::string ow = StrCat("opponent '", o.id, "'");
+    const std::string kind = c.Str(n, "kind", ow);
+    if (kind == "pace") {
+      o.kind = OpponentKind::kPace;
+      c.Keys(n, {"id", "kind", "split_500m_s", "accel_time_s", "profile"}, ow);
+      if (n["split_500m_s"]) o.pace.split_500m_s = c.Num(n, "split_500m_s", ow);
+      if (n["accel_time_s"]) o.pace.accel_time_s = c.Num(n, "accel_time_s", ow);
+      if (const YAML::Node p = n["profile"]) {
+        if (!p.IsSequence()) c.Fail(p, ow + ".profile: must be a list of {from_m, split_500m_s}");
+        for (std::size_t k = 0; k < p.size(); ++k) {
+          const std::string pw = StrCat(ow, ".profile[", k + 1, "]");
+          c.Keys(p[k], {"from_m", "split_500m_s"}, pw);
+          if (!p[k]["from_m"] || !p[k]["split_500m_s"]) c.Fail(p[k], pw + ": needs from_m and split_500m_s");
+          o.pace.profile.push_back(SplitSegment{c.Num(p[k], "from_m", pw), c.Num(p[k], "split_500m_s", pw)});
+        }
+      }
+      c.Check(n, [&] { o.pace.validate(); });
+    } else if (kind == "ghost") {
+      o.kind = OpponentKind::kGhost;
+      c.Keys(n, {"id", "kind", "file"}, ow);
+      o.ghost_file = c.Path(c.Str(n, "file", ow));
+    } else if (kind == "model") {
+      o.kind = OpponentKind::kModel;
+      c.Keys(n, With({"id", "kind", "boat", "cox_mass_kg", "crew_file", "seats", "run_out_m"}, kOverrideKeys), ow);
+      std::vector<SessionSeat> seats;
+      ReadCrew(c, n, ow, false, &o.model, &seats);
+      if (n["run_out_m"]) o.run_out_m = c.Num(n, "run_out_m", ow);
+      c.Check(n, [&] { util::RequireInRange(ow, "run_out_m", o.run_out_m, 0.0, 1000.0, "m"); });
+    } else {
+      c.Fail(n["kind"], StrCat(ow, ".kind: '", kind, "' is not pace, ghost or model"));
+    }
+    s.opponents.push_back(std::move(o));
+  }
+  if (s.crews.empty() && s.opponents.empty()) c.Fail(root, "the session has no crews and no opponents");
+
+  const YAML::Node races = root["races"];
+  if (races && !races.IsSequence()) c.Fail(races, "races: must be a list");
+  std::map<std::string, std::string> boat_race;
+  for (std::size_t i = 0; races && i < races.size(); ++i) {
+    const YAML::Node n = races[i];
+    const std::string where = StrCat("races[", i + 1, "]");
+    c.Keys(n, {"id", "distance_m", "countdown_s", "lanes", "dnf_timeout_s", "false_start_m", "max_duration_s"}, where);
+    RaceParams r;
+    r.id = c.Str(n, "id", where);
+    const std::string rw = StrCat("race '", r.id, "'");
+    for (const auto& other : s.races)
+      if (other.id == r.id) c.Fail(n["id"], StrCat(rw, ": race id defined twice"));
+    if (n["distance_m"]) r.distance_m = c.Num(n, "distance_m", rw);
+    if (n["countdown_s"]) r.countdown_s = c.Num(n, "countdown_s", rw);
+    if (n["dnf_timeout_s"]) r.dnf_timeout_s = c.Num(n, "dnf_timeout_s", rw);
+    if (n["false_start_m"]) r.false_start_m = c.Num(n, "false_start_m", rw);
+    if (n["max_duration_s"]) r.max_duration_s = c.Num(n, "max_duration_s", rw);
+    const YAML::Node lanes = n["lanes"];
+    if (!lanes || !lanes.IsSequence()) c.Fail(n, rw + ": 'lanes' must be a list of boat ids, lane 1 first");
+    for (std::size_t k = 0; k < lanes.size(); ++k) {
+      const std::string b = lanes[k].as<std::string>();
+      if (boat_nodes.count(b) == 0)
+        c.Fail(lanes[k], StrCat(rw, ".lanes[", k + 1, "]: '", b, "' is neither a crew nor an opponent"));
+      if (boat_race.count(b) != 0 && boat_race[b] != r.id)
+        c.Fail(lanes[k], StrCat(rw, ".lanes[", k + 1, "]: boat '", b, "' already races in race '", boat_race[b], "'"));
+      boat_race[b] = r.id;
+      r.lanes.push_back(b);
+    }
+    c.Check(n, [&] { r.validate(); });
+    s.races.push_back(std::move(r));
+  }
+  if (s.races.empty()) c.Fail(root, "the session has no races ('races' is missing or empty)");
+  return s;
+}
+
+std::unique_ptr<Opponent> MakeOpponent(const OpponentSpec& spec, double race_distance_m) {
+  switch (spec.kind) {
+    case OpponentKind::kPace: return std::make_unique<PaceBoat>(spec.id, spec.pace);
+    case OpponentKind::kGhost: return std::make_unique<GhostBoat>(spec.id, spec.ghost_file);
+    case OpponentKind::kModel: {
+      ModelCrewParams p;
+      p.crew = spec.model;
+      p.race_distance_m = race_distance_m;
+      p.run_out_m = spec.run_out_m;
+      return std::make_unique<ModelCrew>(spec.id, p);
+    }
+  }
+  throw Error("MakeOpponent: unknown kind");
+}
+
+}  // namespace crewsim::race

@@ -1,0 +1,157 @@
+// Session files: the examples in deploy/sessions load; bad files are rejected
+// with messages that name the file, the key and the line.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "crewsim/race/session_file.h"
+#include "crewsim/util/check.h"
+
+#ifndef CREWSIM_SOURCE_FALLBACK
+#define CREWSIM_SOURCE_FALLBACK "."
+#endif
+
+namespace crewsim::race {
+namespace {
+
+std::string SessionsDir() {
+  const char* src = std::getenv("CREWSIM_SOURCE_DIR");
+  return std::string(src != nullptr ? src : CREWSIM_SOURCE_FALLBACK) + "/deploy/sessions/";
+}
+
+TEST(SessionFile, LocalFourLoads) {
+  const SessionFile s = LoadSessionFile(SessionsDir() + "local-4x.yaml");
+  EXPECT_EQ(s.name, "local-4x");
+  EXPECT_EQ(s.vendor, DdsVendor::kFastDds);
+  EXPECT_EQ(s.domain, 42);
+  EXPECT_EQ(s.network, "loopback");
+  ASSERT_EQ(s.crews.size(), 1u);
+  const SessionCrew& team = s.crews[0];
+  EXPECT_EQ(team.crew.boat, physics::BoatClass::k4x);
+  ASSERT_EQ(team.seats.size(), 4u);
+  for (const auto& seat : team.seats) {
+    EXPECT_EQ(seat.input, SeatInput::kSynthetic);
+    EXPECT_GE(*seat.body.synthetic.rate_spm, 30.0);
+    EXPECT_LE(*seat.body.synthetic.rate_spm, 34.0);
+    EXPECT_GE(*seat.body.synthetic.power_W, 220.0);
+    EXPECT_LE(*seat.body.synthetic.power_W, 320.0);
+    EXPECT_LE(*seat.body.synthetic.start_delay_s, 0.05);
+  }
+  EXPECT_NE(team.seats[0].body.height_m, team.seats[3].body.height_m);
+  ASSERT_EQ(s.opponents.size(), 2u);
+  EXPECT_EQ(s.opponents[0].kind, OpponentKind::kPace);
+  EXPECT_DOUBLE_EQ(s.opponents[0].pace.split_500m_s, 105.0);
+  EXPECT_EQ(s.opponents[1].kind, OpponentKind::kModel);
+  EXPECT_EQ(s.opponents[1].model.seats.size(), 4u);
+  EXPECT_EQ(team.number, 1);
+  EXPECT_EQ(s.opponents[1].number, 3);
+  ASSERT_EQ(s.races.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.races[0].distance_m, 1000.0);
+  EXPECT_EQ(s.races[0].lanes, (std::vector<std::string>{"team", "pace", "model"}));
+  EXPECT_EQ(s.RaceOf("model"), &s.races[0]);
+  EXPECT_NE(s.FindCrew("team"), nullptr);
+  EXPECT_NE(s.FindOpponent("pace"), nullptr);
+  // The opponents build and are held before the start.
+  for (const auto& o : s.opponents) {
+    auto opp = MakeOpponent(o, s.races[0].distance_m);
+    EXPECT_DOUBLE_EQ(opp->StateAt(-1.0).distance, 0.0);
+    EXPECT_GT(opp->StateAt(2.0).distance, 0.0) << o.id;
+  }
+}
+
+TEST(SessionFile, OtherExamplesLoad) {
+  const SessionFile e = LoadSessionFile(SessionsDir() + "eight-vs-ghost.yaml");
+  EXPECT_EQ(e.vendor, DdsVendor::kCycloneDds);
+  EXPECT_EQ(e.crews[0].seats.size(), 9u - 1u);
+  EXPECT_EQ(e.crews[0].seats[2].input, SeatInput::kLine);
+  EXPECT_EQ(e.crews[0].seats[2].line, "127.0.0.1:7103");
+  EXPECT_EQ(e.opponents[0].kind, OpponentKind::kGhost);
+  EXPECT_NE(e.opponents[0].ghost_file.find("deploy/sessions/ghosts/eight.csv"), std::string::npos);
+  const SessionFile t = LoadSessionFile(SessionsDir() + "two-crews.yaml");
+  EXPECT_EQ(t.crews.size(), 2u);
+  EXPECT_EQ(t.crews[1].seats[0].input, SeatInput::kRig);
+  EXPECT_EQ(t.opponents[0].pace.profile.size(), 2u);
+  EXPECT_EQ(t.races[0].lanes.size(), 3u);
+}
+
+const char* kGood = R"(session: t
+dds: {vendor: fastdds, domain: 7, network: loopback}
+crews:
+  - id: a
+    boat: 1x
+    seats:
+      - {name: X, height_m: 1.8, mass_kg: 80}
+opponents:
+  - {id: p, kind: pace, split_500m_s: 110}
+races:
+  - {id: r, distance_m: 500, lanes: [a, p]}
+)";
+
+// Replaces `from` in kGood by `to` and expects an error naming all of `needles`.
+void ExpectRejected(const std::string& from, const std::string& to, const std::vector<std::string>& needles) {
+  std::string text = kGood;
+  const auto pos = text.find(from);
+  ASSERT_NE(pos, std::string::npos) << from;
+  text.replace(pos, from.size(), to);
+  try {
+    ParseSessionText(text, "/tmp/bad-session.yaml");
+    ADD_FAILURE() << "accepted: " << to;
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("/tmp/bad-session.yaml"), std::string::npos) << msg;
+    for (const auto& n : needles) EXPECT_NE(msg.find(n), std::string::npos) << "'" << n << "' not in: " << msg;
+  }
+}
+
+TEST(SessionFile, GoodTextLoads) {
+  const SessionFile s = ParseSessionText(kGood, "/tmp/good.yaml");
+  EXPECT_EQ(s.domain, 7);
+  EXPECT_EQ(s.races[0].lanes.size(), 2u);
+}
+
+TEST(SessionFile, RejectsBadFilesWithFileKeyAndLine) {
+  ExpectRejected("session: t", "session: t\ncolour: red", {"line 2", "unknown key 'colour'"});
+  ExpectRejected("{name: X,", "{nmae: X,", {"line 7", "unknown key 'nmae'", "seats[1]"});
+  ExpectRejected("lanes: [a, p]", "lanes: [a, q]", {"line 11", "'q' is neither a crew nor an opponent"});
+  ExpectRejected("boat: 1x", "boat: 2x", {"a 2x has 2 seats but the list has 1", "line 7"});
+  ExpectRejected("vendor: fastdds", "vendor: opendds", {"line 2", "'opendds'"});
+  ExpectRejected("domain: 7", "domain: 300", {"dds.domain", "[0, 232]"});
+  ExpectRejected("domain: 7", "domain: seven", {"dds.domain", "must be a number"});
+  ExpectRejected("network: loopback", "network: moon", {"dds.network"});
+  ExpectRejected("id: p,", "id: a,", {"line 9", "'a' is defined twice (first at line 4)"});
+  ExpectRejected("kind: pace", "kind: rocket", {"line 9", "'rocket'"});
+  ExpectRejected("split_500m_s: 110", "split_500m_s: 10", {"split_500m_s", "line 9"});
+  ExpectRejected("split_500m_s: 110", "speed: 5", {"unknown key 'speed'"});
+  ExpectRejected("mass_kg: 80", "mass_kg: 300", {"mass_kg", "line 7"});
+  ExpectRejected("distance_m: 500", "distance_m: -5", {"distance_m", "line 11"});
+  ExpectRejected("lanes: [a, p]", "lanes: [a, a]", {"two lanes"});
+  ExpectRejected("{id: r, distance_m: 500, lanes: [a, p]}",
+                 "{id: r, distance_m: 500, lanes: [a, p]}\n  - {id: s, lanes: [p]}", {"already races in race 'r'"});
+  ExpectRejected("races:\n  - {id: r, distance_m: 500, lanes: [a, p]}\n", "", {"no races"});
+  ExpectRejected("{name: X, height_m: 1.8, mass_kg: 80}", "{name: X, source: rig}", {"missing 'rig_file'"});
+  ExpectRejected("{name: X, height_m: 1.8, mass_kg: 80}", "{name: X, source: pigeon}", {"'pigeon'"});
+  ExpectRejected("{name: X, height_m: 1.8, mass_kg: 80}", "{name: X, line: here}", {"only for source line"});
+  ExpectRejected("dds: {", "dds: [", {"YAML error"});
+  ExpectRejected("{id: p, kind: pace, split_500m_s: 110}",
+                 "{id: m, kind: model, boat: 1x, seats: [{source: line, line: x}]}", {"model crew"});
+}
+
+TEST(SessionFile, RatesBoundsThrow) {
+  auto bad = [](auto mutate) {
+    SessionRates r;
+    mutate(&r);
+    EXPECT_THROW(r.validate(), Error);
+  };
+  bad([](SessionRates* r) { r->seat_sample_hz = 5.0; });
+  bad([](SessionRates* r) { r->seat_sample_hz = 2000.0; });
+  bad([](SessionRates* r) { r->boat_state_hz = 0.5; });
+  bad([](SessionRates* r) { r->race_state_hz = 0.1; });
+  bad([](SessionRates* r) { r->race_state_hz = 101.0; });
+  EXPECT_THROW(LoadSessionFile("/nonexistent/session.yaml"), Error);
+  EXPECT_EQ(ParseDdsVendor("cyclonedds"), DdsVendor::kCycloneDds);
+  EXPECT_THROW(ParseDdsVendor("x"), Error);
+}
+
+}  // namespace
+}  // namespace crewsim::race
