@@ -39,6 +39,12 @@ Vector2 RowerCoG(const SeatModel& seat, double x_SF, double theta) {
 
 }  // namespace
 
+double SeatRig::AlphaForBladeDepth(int oar_index, double y_H_rest, double depth) const {
+  const double pin_above_water = y_H_rest + p_HO_H[static_cast<std::size_t>(oar_index)].y();
+  const double sin_alpha = std::clamp((pin_above_water + depth) / oar.l_b(), -0.9, 0.9);
+  return std::asin(sin_alpha);
+}
+
 double CrewBoatModel::CrewMass() const {
   double m = m_cox;
   for (const auto& s : seats) m += s.seg.body_mass;
@@ -71,9 +77,10 @@ std::shared_ptr<const CrewBoatModel> BuildCrewBoatModel(BoatClass boat,
     model->I_cox = model->m_cox * 0.3 * 0.3;
   }
 
-  // Rigging. Seats centred on midship, bow seat first; the stretcher F is
-  // 0.6 m sternward of the seat's mid-slide, the pin 0.26 m bow-ward of F and
-  // 0.37 m above it (seat + 0.17 m), span 1.60 m sculling, 0.85 m a side sweep.
+  // Rigging [estimates from common rigging charts]. Seats centred on midship,
+  // bow seat first; the stretcher F is 0.6 m sternward of the seat's
+  // mid-slide and 0.12 m below H; the pin 0.26 m bow-ward of F and 0.17 m
+  // above the seat; span 1.60 m sculling, 0.85 m a side sweep.
   // Sweep: the stroke seat rows on port (stroke side), alternating forward.
   const bool sculling = IsSculling(boat);
   model->seats.resize(static_cast<std::size_t>(n));
@@ -83,7 +90,7 @@ std::shared_ptr<const CrewBoatModel> BuildCrewBoatModel(BoatClass boat,
                                          crew[static_cast<std::size_t>(i)].mass_kg);
     SeatRig& rig = seat.rig;
     const double x_mid = (0.5 * (n - 1) - i) * options.seat_spacing_m;
-    rig.p_HF_H = Vector2(x_mid - 0.6, 0.0);
+    rig.p_HF_H = Vector2(x_mid - 0.6, -0.12);  // heels on the hull floor, below H
     rig.oar = sculling ? DefaultScull() : DefaultSweepOar();
     rig.blade.C2 = sculling ? kC2Scull : kC2Sweep;
     const double pin_x = rig.p_HF_H.x() + 0.26;
@@ -142,6 +149,7 @@ std::shared_ptr<const CrewBoatModel> BuildCrewBoatModel(BoatClass boat,
            m_total * kGravity * RotateZ(psi, p_HG_H).x();
   };
   const double k_pitch = -(moment(eq.psi + dpsi) - moment(eq.psi - dpsi)) / (2 * dpsi);
+  model->y_H_rest = eq.y_H;
   model->c_heave = 2.0 * options.zeta_heave * std::sqrt(std::max(k_heave, 0.0) * m_total);
   model->c_pitch = 2.0 * options.zeta_pitch * std::sqrt(std::max(k_pitch, 0.0) * J);
   return model;

@@ -40,7 +40,7 @@ struct CrewBoatSimulator::Impl {
   std::shared_ptr<const CrewBoatModel> model;
   std::vector<std::unique_ptr<SeatSource>> seats;
   std::vector<int> offset;        // index of each seat's first state in y
-  std::vector<int> event_seat;    // root index -> seat index (last root: finish line)
+  std::vector<int> event_seat;    // seats whose sources have phase events
   SimulationOptions options;
   std::vector<SeatKinematics> kin;  // scratch, one per seat
   CrewDynamicsResult dyn;
@@ -53,11 +53,15 @@ struct CrewBoatSimulator::Impl {
   long steps_before = 0, rhs_before = 0, fails_before = 0;  // counters reset on ReInit
   SimulationStats stats;
   BoatSample sample;
-  std::vector<int> found;
   void Counters(long* steps, long* rhs, long* fails) const;
+  void EmitOutputs(double t_from, double t_to, const SampleCallback& cb);
+  void Restart(double h);
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
   N_Vector dky = nullptr;  // scratch for dense-output derivatives
+  N_Vector ytmp = nullptr; // scratch for dense-output states
+  N_Vector yprev = nullptr;  // state at the start of the last step
+  bool suppress_roots = false;
   void* mem = nullptr;
 
   HullState Hull(const double* s) const {
@@ -90,14 +94,18 @@ struct CrewBoatSimulator::Impl {
     return 0;
   }
 
+  // Event functions for ARKODE's root finding: one per seat with events, then
+  // the finish line. Suppressed (constant) while a step is re-integrated up to
+  // a root already found.
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
     auto* self = static_cast<Impl*>(user);
     const double* s = N_VGetArrayPointer(y);
     std::size_t r = 0;
-    for (std::size_t i = 0; i < self->seats.size(); ++i) {
-      if (self->seats[i]->has_events()) g[r++] = self->seats[i]->Event(t, s + self->offset[i]);
+    for (int i : self->event_seat) {
+      const auto k = static_cast<std::size_t>(i);
+      g[r++] = self->suppress_roots ? -1.0 : self->seats[k]->Event(t, s + self->offset[k]);
     }
-    g[r] = self->options.distance_m > 0.0 ? s[0] - self->options.distance_m : -1.0;
+    g[r] = self->suppress_roots || self->options.distance_m <= 0.0 ? -1.0 : s[0] - self->options.distance_m;
     return 0;
   }
 
@@ -125,6 +133,7 @@ struct CrewBoatSimulator::Impl {
     out->heave = s[1] - rest_height;
     out->pitch = s[2];
     out->drag = dyn.drag_N;
+    if (options.compute_loads) out->momentum_x = HorizontalMomentum(*model, hull, kin.data());
     out->seats.resize(seats.size());
     for (std::size_t i = 0; i < seats.size(); ++i) {
       const SeatKinematics& k = kin[i];
@@ -220,14 +229,13 @@ CrewBoatSimulator::CrewBoatSimulator(std::shared_ptr<const CrewBoatModel> model,
   // degrees cost extra right-hand-side evaluations every step.
   Check(ERKStepSetInterpolantDegree(m.mem, 3), "ERKStepSetInterpolantDegree");
   Check(ERKStepSetMaxNumSteps(m.mem, 200000), "ERKStepSetMaxNumSteps");
-  Check(ERKStepSetMaxStep(m.mem, 0.2), "ERKStepSetMaxStep");
-  int n_roots = 1;
+  Check(ERKStepSetMaxStep(m.mem, 0.25), "ERKStepSetMaxStep");
   for (std::size_t i = 0; i < m.seats.size(); ++i) {
-    if (m.seats[i]->has_events()) {
-      m.event_seat.push_back(static_cast<int>(i));
-      ++n_roots;
-    }
+    if (m.seats[i]->has_events()) m.event_seat.push_back(static_cast<int>(i));
   }
+  m.ytmp = N_VClone(m.y);
+  m.yprev = N_VClone(m.y);
+  const int n_roots = static_cast<int>(m.event_seat.size()) + 1;
   Check(ERKStepRootInit(m.mem, n_roots, &Impl::Roots), "ERKStepRootInit");
   std::vector<int> dir(static_cast<std::size_t>(n_roots), 1);
   Check(ERKStepSetRootDirection(m.mem, dir.data()), "ERKStepSetRootDirection");
@@ -238,6 +246,8 @@ CrewBoatSimulator::~CrewBoatSimulator() {
   if (impl_->mem != nullptr) ERKStepFree(&impl_->mem);
   if (impl_->y != nullptr) N_VDestroy(impl_->y);
   if (impl_->dky != nullptr) N_VDestroy(impl_->dky);
+  if (impl_->ytmp != nullptr) N_VDestroy(impl_->ytmp);
+  if (impl_->yprev != nullptr) N_VDestroy(impl_->yprev);
   if (impl_->ctx != nullptr) SUNContext_Free(&impl_->ctx);
 }
 
@@ -257,6 +267,39 @@ void CrewBoatSimulator::Impl::Counters(long* steps, long* rhs, long* fails) cons
   *fails = fails_before + netf;
 }
 
+// Events without interpolation error. Steps are taken one at a time
+// (ARK_ONE_STEP) with ARKODE's root finding on. When a step contains a root
+// at t_r (a catch, a finish, the finish line), the state ARKODE returns there
+// is only the cubic dense output; so the step is undone (the state at its
+// start was saved), the integrator restarted there and advanced with a stop
+// time exactly to t_r, roots suppressed. The phase then switches at an
+// integrated state and the integrator restarts at t_r with the step size
+// that was working. Output samples between steps come from the dense output.
+void CrewBoatSimulator::Impl::EmitOutputs(double t_from, double t_to, const SampleCallback& cb) {
+  double* s = N_VGetArrayPointer(y);
+  while (true) {
+    const double t_out = static_cast<double>(k_out) * options.output_interval_s;
+    if (t_out > t_to + 1e-12) break;
+    if (t_out > t_from + 1e-12 || k_out == 0) {
+      if (std::abs(t_out - t_now) < 1e-12) {
+        Fill(t_now, s, false, &sample);
+      } else {
+        Check(ERKStepGetDky(mem, t_out, 0, ytmp), "ERKStepGetDky");
+        Fill(t_out, N_VGetArrayPointer(ytmp), true, &sample);
+      }
+      if (!model->hgv->InRange(sample.heave + rest_height, sample.pitch)) ++stats.hgv_out_of_range;
+      if (cb) cb(sample);
+    }
+    ++k_out;
+  }
+}
+
+void CrewBoatSimulator::Impl::Restart(double h) {
+  Counters(&steps_before, &rhs_before, &fails_before);
+  Check(ERKStepReInit(mem, &Impl::Rhs, t_now, y), "ERKStepReInit");
+  if (h > 0.0) Check(ERKStepSetInitStep(mem, h), "ERKStepSetInitStep");
+}
+
 bool CrewBoatSimulator::AdvanceTo(double t_stop, const SampleCallback& on_sample) {
   Impl& m = *impl_;
   if (m.done) return false;
@@ -264,54 +307,66 @@ bool CrewBoatSimulator::AdvanceTo(double t_stop, const SampleCallback& on_sample
   if (!m.started) {
     m.started = true;
     m.sample.seats.reserve(m.seats.size());
-    m.found.assign(m.event_seat.size() + 1, 0);
     m.Fill(m.t_now, s, false, &m.sample);
     if (on_sample) on_sample(m.sample);
   }
   t_stop = std::min(t_stop, m.options.max_time_s);
-  if (m.options.live && t_stop > m.t_now) Check(ERKStepSetStopTime(m.mem, t_stop), "ERKStepSetStopTime");
-  while (m.t_now < t_stop) {
-    const double t_out = static_cast<double>(m.k_out) * m.options.output_interval_s;
-    const double t_target = std::min(t_out, t_stop);
-    const int flag = ERKStepEvolve(m.mem, t_target, m.y, &m.t_now, ARK_NORMAL);
+  constexpr double kEventTol = 1e-9;  // event function units (rad, s or m)
+  while (m.t_now < t_stop - 1e-12) {
+    // Land on the next event whose time is known (a catch, the end of a hold).
+    double t_land = t_stop;
+    for (int i : m.event_seat) {
+      t_land = std::min(t_land, m.seats[static_cast<std::size_t>(i)]->KnownEventTime());
+    }
+    t_land = std::max(t_land, m.t_now + 1e-9);
+    N_VScale(1.0, m.y, m.yprev);
+    const double t_prev = m.t_now;
+    Check(ERKStepSetStopTime(m.mem, t_land), "ERKStepSetStopTime");
+    const int flag = ERKStepEvolve(m.mem, t_land, m.y, &m.t_now, ARK_ONE_STEP);
     Check(flag, "ERKStepEvolve");
-    if (flag == ARK_ROOT_RETURN) {
-      Check(ERKStepGetRootInfo(m.mem, m.found.data()), "ERKStepGetRootInfo");
-      if (m.found.back() != 0) {  // the finish line
-        m.stats.finished = true;
-        m.done = true;
-        m.Fill(m.t_now, s, true, &m.sample);
-        if (on_sample) on_sample(m.sample);
-        break;
-      }
-      const double v = m.Hull(s).v();
-      for (std::size_t r = 0; r + 1 < m.found.size(); ++r) {
-        if (m.found[r] == 0) continue;
-        const auto i = static_cast<std::size_t>(m.event_seat[r]);
-        m.seats[i]->OnEvent(m.t_now, s + m.offset[i], v);
-        ++m.stats.events;
-      }
-      // The right-hand side changed at the root: restart there, keeping the
-      // step size that was working.
-      double h_last = 0.0;
-      ERKStepGetLastStep(m.mem, &h_last);
-      m.Counters(&m.steps_before, &m.rhs_before, &m.fails_before);
-      Check(ERKStepReInit(m.mem, &Impl::Rhs, m.t_now, m.y), "ERKStepReInit");
-      if (h_last > 0.0) Check(ERKStepSetInitStep(m.mem, h_last), "ERKStepSetInitStep");
-      if (m.options.live) Check(ERKStepSetStopTime(m.mem, t_stop), "ERKStepSetStopTime");
+    double h_last = 0.0;
+    ERKStepGetLastStep(m.mem, &h_last);
+    const bool at_known_event = t_land < t_stop && m.t_now >= t_land - 1e-12;
+    if (flag != ARK_ROOT_RETURN && !at_known_event) {
+      m.EmitOutputs(t_prev, m.t_now, on_sample);
       continue;
     }
-    if (m.t_now >= t_out - 1e-12) {  // an output time (not just the stop time)
-      m.Fill(m.t_now, s, true, &m.sample);
-      if (!m.model->hgv->InRange(s[1], s[2])) ++m.stats.hgv_out_of_range;
-      if (on_sample) on_sample(m.sample);
-      ++m.k_out;
+    if (flag == ARK_ROOT_RETURN && m.t_now < t_prev + h_last - 1e-12) {
+      // A state crossing inside the step: undo it and integrate exactly to it.
+      const double t_root = m.t_now;
+      N_VScale(1.0, m.yprev, m.y);
+      m.t_now = t_prev;
+      m.suppress_roots = true;
+      m.Restart(t_root - t_prev);
+      while (m.t_now < t_root) {
+        const double t0 = m.t_now;
+        Check(ERKStepSetStopTime(m.mem, t_root), "ERKStepSetStopTime");
+        Check(ERKStepEvolve(m.mem, t_root, m.y, &m.t_now, ARK_ONE_STEP), "ERKStepEvolve");
+        m.EmitOutputs(t0, m.t_now, on_sample);
+      }
+      m.suppress_roots = false;
+    } else {
+      m.EmitOutputs(t_prev, m.t_now, on_sample);  // the step ended on the event
     }
-    if (m.t_now >= m.options.max_time_s) {
+    // The finish line?
+    if (m.options.distance_m > 0.0 && s[0] >= m.options.distance_m - kEventTol) {
+      m.stats.finished = true;
       m.done = true;
+      m.Fill(m.t_now, s, false, &m.sample);
+      if (on_sample) on_sample(m.sample);
       break;
     }
+    const double v = m.Hull(s).v();
+    for (int i : m.event_seat) {
+      const auto k = static_cast<std::size_t>(i);
+      if (m.seats[k]->Event(m.t_now, s + m.offset[k]) >= -kEventTol) {
+        m.seats[k]->OnEvent(m.t_now, s + m.offset[k], v);
+        ++m.stats.events;
+      }
+    }
+    m.Restart(h_last);
   }
+  if (m.t_now >= m.options.max_time_s - 1e-12) m.done = true;
   m.Counters(&m.stats.steps, &m.stats.rhs_evals, &m.stats.error_test_fails);
   m.stats.t_end = m.t_now;
   m.stats.distance = s[0];

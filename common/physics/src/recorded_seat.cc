@@ -162,6 +162,7 @@ void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKin
     o.cos_phi = std::cos(o.phi);
     o.sin_phi = std::sin(o.phi);
     o.cos_alpha = std::cos(o.alpha);
+    o.sin_alpha = std::sin(o.alpha);
     if (o.F > 0.0) k.blade_in_water = true;
   }
 }

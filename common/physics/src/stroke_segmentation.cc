@@ -138,7 +138,7 @@ void StreamingStrokeDetector::Refine(Extremum& e, bool is_min) const {
     }
     if (centre - lo < 2 || hi - centre < 2) break;
     // Coarse grid over the window, then golden-section search around the best.
-    constexpr int kGrid = 12;
+    constexpr int kGrid = 10;
     const double t_lo = At(lo).t, t_hi = At(hi).t;
     const double step = (t_hi - t_lo) / kGrid;
     double g_best = t_c, s_best = HUGE_VAL;
@@ -155,7 +155,7 @@ void StreamingStrokeDetector::Refine(Extremum& e, bool is_min) const {
     double x0 = g_best - step, x3 = g_best + step;
     double x1 = x3 - kInvPhi * (x3 - x0), x2 = x0 + kInvPhi * (x3 - x0);
     double f1 = sse(lo, hi, x1), f2 = sse(lo, hi, x2);
-    for (int it = 0; it < 28; ++it) {  // 0.618^28 = 1.4e-6 of the grid step
+    for (int it = 0; it < 22; ++it) {  // 0.618^22 = 2.5e-5 of the grid step
       if (f1 < f2) {
         x3 = x2;
         x2 = x1;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "crewsim/physics/frames.h"
 #include "crewsim/physics/smooth_step.h"
@@ -14,7 +15,7 @@ namespace {
 // numerically (max over s of (1 - (1-s)^m) (1-s)^q at s = 0.40).
 constexpr double kShapeM = 2.25;
 constexpr double kShapeQ = 1.25;
-constexpr double kForceFloorS = 0.02;
+constexpr double kForceFloor = 0.1;  // sqrt of 1 %
 
 double ShapeRaw(double s) {
   return (1.0 - std::pow(1.0 - s, kShapeM)) * std::pow(1.0 - s, kShapeQ);
@@ -100,10 +101,12 @@ SyntheticRower::SyntheticRower(const SyntheticRowerParams& params, const Synthet
     : p_(params), rig_(rig), rng_(params.seed) {
   p_.validate();
   rig_.validate();
-  alpha_drive_ = DegToRad(p_.alpha_drive_deg);
+  alpha_drive_ = rig_.alpha_drive_rad > 0.0 ? rig_.alpha_drive_rad : DegToRad(p_.alpha_drive_deg);
   alpha_recovery_ = DegToRad(p_.alpha_recovery_deg);
   cos_alpha_drive_ = std::cos(alpha_drive_);
   cos_alpha_recovery_ = std::cos(alpha_recovery_);
+  sin_alpha_drive_ = std::sin(alpha_drive_);
+  sin_alpha_recovery_ = std::sin(alpha_recovery_);
   theta_c_ = kPi / 2.0 + DegToRad(p_.trunk_catch_deg);
   theta_f_ = kPi / 2.0 - DegToRad(p_.trunk_finish_deg);
   phi_c_ = DegToRad(p_.catch_angle_deg);
@@ -138,6 +141,18 @@ double SyntheticRower::EventFunction(double t, double phi) const {
   return 1.0;
 }
 
+double SyntheticRower::KnownEventTime() const {
+  switch (phase_) {
+    case Phase::kHold:
+      return p_.start_delay_s;
+    case Phase::kRecovery:
+      return t_phase_ + T_rec_;
+    case Phase::kDrive:
+      break;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* out) const {
   SeatKinematics& k = *out;
   k.n_oars = rig_.n_oars;
@@ -156,11 +171,14 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
     case Phase::kDrive: {
       const double dphi = phi_f_ - phi_c_;
       const double s = std::clamp((phi - phi_c_) / dphi, 0.0, 1.0);
-      // The force shape is floored at s = 0.02 (1.2 % of peak) so that a boat
-      // at rest can start: with F = 0 and v = 0, (S2) gives phi_dot = 0.
+      // A smooth floor g0 (1 - s)^2 under the force shape (1 % of the peak
+      // force at the catch, none at the finish) lets a boat at rest start:
+      // with F = 0 and v = 0, (S2) would give phi_dot = 0. Smooth, so no
+      // step of the integrator sees a kink.
       double g = 0.0, dg = 0.0;
-      ForceShape(std::max(s, kForceFloorS), &g, &dg);
-      if (s < kForceFloorS) dg = 0.0;
+      ForceShape(s, &g, &dg);
+      g += kForceFloor * (1.0 - s) * (1.0 - s);
+      dg -= 2.0 * kForceFloor * (1.0 - s);
       const double sqrt_F = A_stroke_ * g;
       const SweepRate sr = SweepRateFromHandleForce(sqrt_F, v, cos_phi, sin_phi, rig_.l_i, rig_.l_b, rig_.blade);
       phi_dot = sr.phi_dot;
@@ -172,8 +190,8 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
       // Legs lead (early warp: the seat turns round at the catch and comes
       // to rest at the finish), the trunk follows (late warp: it leaves the
       // catch gently and swings through into the finish).
-      const Jet X = CosineBlend(rig_.x_SF_catch, rig_.x_SF_finish, s, Warp::kEarly);
-      const Jet Th = CosineBlend(theta_c_, theta_f_, s, Warp::kLate);
+      const Jet X = WarpedBlend(rig_.x_SF_catch, rig_.x_SF_finish, s, Warp::kEarly);
+      const Jet Th = WarpedBlend(theta_c_, theta_f_, s, Warp::kLate);
       k.x_SF = X.f;
       k.x_SF_dot = X.df * s_dot;
       k.x_ddot0 = X.ddf * s_dot * s_dot + X.df * phi_ddot0 / dphi;
@@ -192,8 +210,8 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
       // Hands and trunk away first (early warp over [0, sigma_trunk]), then
       // the slide (late warp over [sigma_legs, 1], turning round at the catch).
       const double inv_t = 1.0 / p_.sigma_trunk, inv_l = 1.0 / (1.0 - p_.sigma_legs);
-      Jet X = CosineBlend(rig_.x_SF_finish, rig_.x_SF_catch, (sigma - p_.sigma_legs) * inv_l, Warp::kLate);
-      Jet Th = CosineBlend(theta_f_, theta_c_, sigma * inv_t, Warp::kEarly);
+      Jet X = WarpedBlend(rig_.x_SF_finish, rig_.x_SF_catch, (sigma - p_.sigma_legs) * inv_l, Warp::kLate);
+      Jet Th = WarpedBlend(theta_f_, theta_c_, sigma * inv_t, Warp::kEarly);
       X.df *= inv_l;
       X.ddf *= inv_l * inv_l;
       if (sigma < p_.sigma_legs) X.df = X.ddf = 0.0;
@@ -215,6 +233,7 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
   }
   const double alpha = k.blade_in_water ? alpha_drive_ : alpha_recovery_;
   const double cos_alpha = k.blade_in_water ? cos_alpha_drive_ : cos_alpha_recovery_;
+  const double sin_alpha = k.blade_in_water ? sin_alpha_drive_ : sin_alpha_recovery_;
   for (int i = 0; i < k.n_oars; ++i) {
     OarState& o = k.oar[static_cast<std::size_t>(i)];
     o.phi = phi;
@@ -225,6 +244,7 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
     o.cos_phi = cos_phi;
     o.sin_phi = sin_phi;
     o.cos_alpha = cos_alpha;
+    o.sin_alpha = sin_alpha;
   }
 }
 

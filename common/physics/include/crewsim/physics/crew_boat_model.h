@@ -27,6 +27,11 @@ namespace crewsim::physics {
 struct SeatRig {
   Vector2 p_HF_H{0.0, 0.0};  ///< foot-stretcher point F (heels), m
   double h_SF = 0.20;        ///< pelvis centre S above F, m [estimate: seat 0.17 m above heels]
+
+  /// Oar vertical angle that puts the blade centre `depth` below the still
+  /// water with the hull at its rest height y_H_rest (oar.h: alpha > 0 with
+  /// the hand above the pin, i.e. the blade below it).
+  double AlphaForBladeDepth(int oar, double y_H_rest, double depth) const;
   int n_oars = 2;            ///< 2 sculling, 1 sweep
   std::array<OarSide, kMaxOarsPerSeat> side{OarSide::kPort, OarSide::kStarboard};
   std::array<Vector3, kMaxOarsPerSeat> p_HO_H{};  ///< oarlock pins, m
@@ -61,7 +66,8 @@ struct CrewBoatModel {
   double I_cox = 0.0;            ///< coxswain about own CoG, kg m^2
   double c_heave = 0.0;          ///< heave damping, N s/m
   double c_pitch = 0.0;          ///< pitch damping, N m s
-  double blade_depth = 0.12;     ///< blade centre below the still water in the drive, m
+  double blade_depth = 0.12;     ///< blade centre below the still water in the drive (half a blade), m
+  double y_H_rest = 0.0;         ///< height of H at rest with the crew at the catch, m
   DynamicsSwitches switches;
 
   double CrewMass() const;       ///< rowers + coxswain, kg

@@ -26,7 +26,7 @@ struct SimulationOptions {
   double max_time_s = 900.0;         ///< hard stop, s
   double output_interval_s = 0.01;   ///< sample period, s
   bool compute_loads = true;         ///< inverse dynamics per sample (P, Q, T, moments)
-  double rtol = 1e-4;                ///< relative tolerance
+  double rtol = 1e-3;                ///< relative tolerance (events are located exactly)
   double atol_scale = 1.0;           ///< multiplies every absolute tolerance (convergence studies)
   double initial_speed_mps = 0.0;    ///< 0: a standing start
   /// Live inputs (rig samples arriving while the boat moves): the integrator
@@ -55,6 +55,7 @@ struct BoatSample {
   double heave = 0.0;      ///< height of H above its rest height, m
   double pitch = 0.0;      ///< psi, rad
   double drag = 0.0;       ///< R along x, N
+  double momentum_x = 0.0; ///< horizontal momentum of hull + crew, kg m/s (with loads only)
   std::vector<SeatSample> seats;
 };
 

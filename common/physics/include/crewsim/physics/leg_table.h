@@ -14,8 +14,15 @@
 //   sum m v_rel = S1 x_dot,   sum m a_rel = S2 x_dot^2 + S1 x_ddot,
 //   sum (m p x a_rel + I gamma_ddot_r) = K2 x_dot^2 + K1 x_ddot,
 //   sum m p . v_rel = D1 x_dot.
-// The tables are built once from ComputeRowerBodies (rower_model.h) at
-// uniformly spaced x and interpolated with Catmull-Rom cubics (C1).
+// Only S0, J0 and K1 are interpolated; the others are their exact
+// derivatives, since p' x p' = 0:
+//   S1 = S0',  S2 = S0'',  K2 = K1',  D1 = J0' / 2,
+// so the right-hand side is the exact dynamics of one smooth mass
+// distribution and momentum is conserved to the integrator's tolerance.
+// At uniformly spaced knots ComputeRowerBodies (rower_model.h) gives the
+// values and analytic derivatives; S0 and J0 are quintic Hermite (value,
+// first and second derivative matched: C2, error O(h^6)), K1 cubic Hermite
+// (value and first derivative: C1, so K2 is continuous).
 #pragma once
 
 #include <array>
@@ -37,7 +44,7 @@ class LegTable {
   /// Tabulates x_SF in [x_min, x_max] (m) at n points for a rower whose
   /// stretcher point is p_HF_H and whose pelvis centre rides h_SF above it.
   LegTable(const RowerSegments& seg, const Vector2& p_HF_H, double h_SF, double x_min,
-           double x_max, int n = 96);
+           double x_max, int n = 160);
   LegTable() = default;
 
   /// Interpolated aggregates at x (clamped to the table). No allocation.
@@ -46,10 +53,12 @@ class LegTable {
   double x_max() const { return x0_ + dx_ * (n_ - 1); }
 
  private:
-  static constexpr int kFields = 11;  // S0(2) S1(2) S2(2) J0 K1 K2 D1 + spare
+  struct Knot {
+    std::array<double, 4> f{}, df{}, ddf{};  // S0x, S0y, J0, K1 (ddf of K1 unused)
+  };
   double x0_ = 0.0, dx_ = 1.0, inv_dx_ = 1.0, m_ = 0.0;
   int n_ = 0;
-  std::vector<std::array<double, kFields>> rows_;
+  std::vector<Knot> knots_;
 };
 
 }  // namespace crewsim::physics

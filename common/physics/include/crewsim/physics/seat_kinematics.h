@@ -25,7 +25,7 @@ struct OarState {
   double F = 0.0;         ///< handle force magnitude on the oar, N (>= 0 pulling)
   double F_bn = 0.0;      ///< normal force of the water on the blade, N (>0 propulsive)
   double cos_phi = 1.0, sin_phi = 0.0;  ///< of phi, filled by the source (hot path)
-  double cos_alpha = 1.0;               ///< of alpha
+  double cos_alpha = 1.0, sin_alpha = 0.0;  ///< of alpha
 };
 
 struct SeatKinematics {

@@ -7,6 +7,7 @@
 // evaluation.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -27,8 +28,12 @@ class SeatSource {
   /// Writes d/dt of this seat's states given the kinematics just evaluated.
   virtual void StateDerivative(const SeatKinematics& /*k*/, double* /*ydot*/) const {}
   virtual bool has_events() const { return false; }
+  /// Event function: its zero crossing (upward) ends the current phase.
   virtual double Event(double /*t*/, const double* /*y*/) const { return 1.0; }
   virtual void OnEvent(double /*t*/, const double* /*y*/, double /*v*/) {}
+  /// When the current phase ends at a known time (not a state crossing), that
+  /// time, so the integrator can land on it; +infinity otherwise.
+  virtual double KnownEventTime() const { return std::numeric_limits<double>::infinity(); }
 };
 
 /// A SyntheticRower as a seat source: states (phi, handle work W).
@@ -55,6 +60,7 @@ class SyntheticSeat final : public SeatSource {
   bool has_events() const override { return true; }
   double Event(double t, const double* y) const override { return rower_.EventFunction(t, y[0]); }
   void OnEvent(double t, const double* y, double v) override { rower_.OnEvent(t, y[0], v, y[1]); }
+  double KnownEventTime() const override { return rower_.KnownEventTime(); }
   const SyntheticRower& rower() const { return rower_; }
 
  private:

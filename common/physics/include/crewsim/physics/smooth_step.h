@@ -3,8 +3,6 @@
 // phases meet (so the ODE right-hand side stays continuous at catch and finish).
 #pragma once
 
-#include <cmath>
-
 namespace crewsim::physics {
 
 /// Value and first two derivatives of a scalar function of one variable.
@@ -35,16 +33,15 @@ inline Jet Blend(double a, double b, double u, double u0, double u1) {
   return {a + d * s.f, d * s.df, d * s.ddf};
 }
 
-/// Half-cosine transition from a to b driven by a warped progress w(u):
-///   f = a + (b - a) (1 - cos(pi w)) / 2,
-/// with w = 1 - (1 - u)^2 (kEarly: leaves u = 0 with speed, turns round
-/// there; arrives at u = 1 with zero rate and acceleration) or w = u^2
-/// (kLate: leaves u = 0 at rest with zero acceleration; arrives at u = 1 with
-/// zero rate but finite acceleration, a turnaround). Smooth (C-infinity)
-/// inside (0, 1), so an adaptive Runge-Kutta step sees no kink.
+/// Smoothstep transition from a to b driven by a warped progress w(u):
+///   f = a + (b - a) (3 w^2 - 2 w^3),
+/// with w = 1 - (1 - u)^2 (kEarly: leaves u = 0 with speed, turning round
+/// there with finite acceleration; arrives at u = 1 with zero rate and
+/// acceleration) or w = u^2 (kLate: the mirror image). Polynomial, so smooth
+/// inside (0, 1) and free of trigonometric calls on the hot path.
 enum class Warp { kEarly, kLate };
 
-inline Jet CosineBlend(double a, double b, double u, Warp warp) {
+inline Jet WarpedBlend(double a, double b, double u, Warp warp) {
   u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
   double w, dw, ddw;
   if (warp == Warp::kEarly) {
@@ -56,11 +53,9 @@ inline Jet CosineBlend(double a, double b, double u, Warp warp) {
     dw = 2.0 * u;
     ddw = 2.0;
   }
-  constexpr double kPiLocal = 3.14159265358979323846;
-  const double c = std::cos(kPiLocal * w), s = std::sin(kPiLocal * w);
-  const double h = 0.5 * (b - a);
-  return {a + h * (1.0 - c), h * kPiLocal * s * dw,
-          h * kPiLocal * (kPiLocal * c * dw * dw + s * ddw)};
+  const double C = w * w * (3.0 - 2.0 * w), dC = 6.0 * w * (1.0 - w), ddC = 6.0 - 12.0 * w;
+  const double d = b - a;
+  return {a + d * C, d * dC * dw, d * (ddC * dw * dw + dC * ddw)};
 }
 
 /// Which end of a SmoothTrapezoid starts (or stops) abruptly.

@@ -52,7 +52,7 @@ struct SyntheticRowerParams {
   double finish_angle_deg = 40.0;  ///< sculling about +40, sweep about +33
   double trunk_catch_deg = 25.0;   ///< forward lean from vertical at the catch
   double trunk_finish_deg = 20.0;  ///< layback from vertical at the finish
-  double alpha_drive_deg = 4.0;    ///< oar vertical angle with the blade buried
+  double alpha_drive_deg = 10.0;   ///< oar vertical angle with the blade buried (if the rig does not set it)
   double alpha_recovery_deg = -2.0;  ///< blade clear of the water
   double sigma_trunk = 0.45, sigma_legs = 0.20;  ///< recovery sequencing (fractions)
   double variability = 0.0;        ///< relative std of A and recovery time; catch angle std = 2 deg x this/0.05
@@ -67,6 +67,10 @@ struct SyntheticRowerRig {
   double l_b = 1.765;      ///< pin to blade centre, m
   int n_oars = 2;          ///< 2 sculling, 1 sweep
   double x_SF_catch = 0.36, x_SF_finish = 0.92;  ///< seat travel from F, m
+  /// Oar vertical angle in the drive, rad; > 0 overrides
+  /// SyntheticRowerParams::alpha_drive_deg (set from the rigging so the blade
+  /// is buried: SeatRig::AlphaForBladeDepth).
+  double alpha_drive_rad = 0.0;
   BladeSlipParams blade;
   void validate() const;
 };
@@ -83,6 +87,9 @@ class SyntheticRower {
 
   /// Zero crossing marks the end of the current phase (root function).
   double EventFunction(double t, double phi) const;
+  /// End time of a hold or a recovery (their ends are known in advance);
+  /// +infinity in the drive, which ends when the oar reaches the finish angle.
+  double KnownEventTime() const;
 
   /// Called at a root of EventFunction: switches phase and, at a catch,
   /// updates the per-stroke draws and the force controller. `work_J` is the
@@ -116,6 +123,7 @@ class SyntheticRower {
   double T_rec_ = 1.0;           // this recovery's duration, s
   double theta_c_ = 0.0, theta_f_ = 0.0;
   double alpha_drive_ = 0.0, alpha_recovery_ = 0.0, cos_alpha_drive_ = 1.0, cos_alpha_recovery_ = 1.0;
+  double sin_alpha_drive_ = 0.0, sin_alpha_recovery_ = 0.0;
   // recovery oar path: cubic Hermite from (phi_f, w0) to (phi_c, w1) over T_rec
   double rec_phi0_ = 0.0, rec_phi1_ = 0.0, rec_w0_ = 0.0, rec_w1_ = 0.0;
   double t_catch_ = 0.0, t_finish_ = 0.0, work_at_catch_ = 0.0;
