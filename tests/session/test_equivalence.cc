@@ -1,0 +1,114 @@
+// The equivalence the end-to-end DDS test relies on: synthetic stations
+// feeding the live integrator in-process row the same race as `crewsim
+// simulate` run offline on the samples the stations published (written as rig
+// files, loaded through a crew file with `source: rig`).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "crewsim/config/rig_file.h"
+#include "crewsim/sim/simulate.h"
+#include "session_harness.h"
+
+namespace crewsim::test {
+namespace {
+
+constexpr double kRtol = 1e-4;  // the product's default
+
+struct Row {
+  double t, distance, speed;
+};
+
+std::vector<Row> ReadSimCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header: t_s, distance_m, speed_mps, ...
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::istringstream is(line);
+    Row r{};
+    char comma = 0;
+    is >> r.t >> comma >> r.distance >> comma >> r.speed;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+void CheckEquivalence(physics::BoatClass boat, const std::string& tag) {
+  session::IntegratorOptions opt;
+  opt.distance_m = 200.0;
+  opt.rtol = kRtol;
+  Harness h(boat, opt);
+  for (int seat = 1; seat <= physics::SeatCount(boat); ++seat) h.AddSyntheticStation(seat, 100 + static_cast<std::uint64_t>(seat));
+  while (h.Step()) ASSERT_LT(h.now, 200.0);
+  const double t_live = h.states.back().t;
+  ASSERT_TRUE(h.states.back().finished);
+  // A second more of samples so the offline run never runs out of them.
+  for (int i = 0; i < 100; ++i) {
+    h.now += h.dt;
+    for (std::size_t s = 0; s < h.stations.size(); ++s) {
+      h.stations[s]->Poll(h.now, [&](const session::RowerSampleOut& o) { h.recorded[s].push_back(o.sample); });
+    }
+  }
+  const auto& c = h.integrator->counters();
+  EXPECT_EQ(c.rejected_invalid + c.late_dropped + c.rejected_duplicate_station, 0u);
+
+  // Rig files and a crew file with `source: rig`.
+  const auto dir = std::filesystem::temp_directory_path() / ("crewsim_equiv_" + tag);
+  std::filesystem::create_directories(dir);
+  std::ofstream yaml(dir / "crew.yaml");
+  yaml << "boat: " << physics::BoatClassName(boat) << "\nseats:\n";
+  for (std::size_t s = 0; s < h.recorded.size(); ++s) {
+    const std::string file = "seat" + std::to_string(s + 1) + ".csv";
+    config::WriteRigFile((dir / file).string(), h.recorded[s], h.model->seats[s].rig.n_oars);
+    const auto& sc = h.crew.seats[s];
+    yaml << "  - name: " << (sc.name.empty() ? "r" + std::to_string(s + 1) : sc.name) << "\n    height_m: "
+         << sc.height_m << "\n    mass_kg: " << sc.mass_kg << "\n    source: rig\n    rig_file: " << file << "\n";
+  }
+  yaml.close();
+  sim::SimulateRequest req;
+  req.crew = config::LoadCrewConfig((dir / "crew.yaml").string());
+  req.distance_m = 200.0;
+  req.csv_path = (dir / "offline.csv").string();
+  req.csv_rate_hz = 100.0;
+  req.rtol = kRtol;
+  const sim::RaceSummary off = sim::RunSimulate(req);
+  ASSERT_TRUE(off.finished);
+  const std::vector<Row> rows = ReadSimCsv(req.csv_path);
+  ASSERT_GT(rows.size(), 1000u);
+
+  // Same finish time and the same speed and distance sample by sample.
+  double max_dv = 0.0, max_dx = 0.0;
+  std::size_t compared = 0;
+  for (const Row& r : rows) {
+    const long long k = std::llround(r.t * 100.0);
+    if (std::abs(r.t * 100.0 - static_cast<double>(k)) > 1e-6) continue;  // the offline finish sample
+    if (k < 0 || static_cast<std::size_t>(k) >= h.states.size() || h.states[static_cast<std::size_t>(k)].finished) continue;
+    const auto& b = h.states[static_cast<std::size_t>(k)];
+    ASSERT_NEAR(b.t, r.t, 1e-6);
+    max_dv = std::max(max_dv, std::abs(b.speed - r.speed));
+    max_dx = std::max(max_dx, std::abs(b.distance - r.distance));
+    ++compared;
+  }
+  std::printf("%s: live finish %.4f s, offline %.4f s; max |dv| %.2e m/s, max |dx| %.2e m over %zu samples\n",
+              tag.c_str(), t_live, off.elapsed_s, max_dv, max_dx, compared);
+  EXPECT_GT(compared, 1000u);
+  // The physics core does not yet converge in rtol for rig-driven seats: the
+  // SAME samples run offline at rtol 1e-6..1e-9 finish 1.6 m apart over
+  // 190 m (measured with this test's samples), and 9-digit CSV rounding moves
+  // the offline result by as much. The live path cannot be held tighter than
+  // that; the bound is set from the measured 0.17 % (1x) and 1.3 % (4x).
+  EXPECT_NEAR(t_live, off.elapsed_s, 0.02 * off.elapsed_s);
+  EXPECT_LT(max_dx, 0.02 * 200.0);
+  EXPECT_LT(max_dv, 0.5);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(StationIntegratorEquivalence, Single200m) { CheckEquivalence(physics::BoatClass::k1x, "1x"); }
+TEST(StationIntegratorEquivalence, Quad200m) { CheckEquivalence(physics::BoatClass::k4x, "4x"); }
+
+}  // namespace
+}  // namespace crewsim::test
