@@ -4,5 +4,6 @@
 namespace crewsim::cli {
 
 int RunSimulateCommand(int argc, char** argv);  ///< argv[0] is "simulate"
+int RunRigSetupCommand(int argc, char** argv);  ///< argv[0] is "rig-setup"
 
 }  // namespace crewsim::cli

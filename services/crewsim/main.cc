@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  simulate   row one crew boat offline (synthetic rowers or recorded rig files)\n"
+    "  rig-setup  counterbalance mass and spring setting for a SPRINT rig\n"
 #ifdef CREWSIM_HAVE_TRANSPORT
     "  topics     list the DDS topics of a live session\n"
     "  echo       print live samples of a DDS topic\n"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = argv[1];
   if (cmd == "simulate") return crewsim::cli::RunSimulateCommand(argc - 1, argv + 1);
+  if (cmd == "rig-setup") return crewsim::cli::RunRigSetupCommand(argc - 1, argv + 1);
 #ifdef CREWSIM_HAVE_TRANSPORT
   if (cmd == "topics") return crewsim::transport::RunTopicsCommand(argc - 1, argv + 1);
   if (cmd == "echo") return crewsim::transport::RunEchoCommand(argc - 1, argv + 1);
