@@ -72,7 +72,7 @@ template <typename At>
 TwoSidedFit FitTwoSided(const At& at, std::size_t lo, std::size_t hi, double t_v, double w,
                         bool is_min) {
   TwoSidedFit fit;
-  double n = 0, sl = 0, sr = 0, sll = 0, srr = 0, y0 = 0, yl = 0, yr = 0;
+  double n = 0, sl = 0, sr = 0, sll = 0, srr = 0, y0 = 0, yl = 0, yr = 0, yy = 0;
   const double y_ref = at(lo).phi;  // offset for conditioning
   for (std::size_t k = lo; k <= hi; ++k) {
     const double x = (at(k).t - t_v) / w, y = at(k).phi - y_ref;
@@ -85,6 +85,7 @@ TwoSidedFit FitTwoSided(const At& at, std::size_t lo, std::size_t hi, double t_v
     y0 += y;
     yl += y * ql;
     yr += y * qr;
+    yy += y * y;
   }
   if (!(sll > 0 && srr > 0)) return fit;
   // Normal equations [n sl sr; sl sll 0; sr 0 srr] [a kl kr]' = [y0 yl yr]':
@@ -95,11 +96,9 @@ TwoSidedFit FitTwoSided(const At& at, std::size_t lo, std::size_t hi, double t_v
   fit.k_l = (yl - sl * fit.a) / sll;
   fit.k_r = (yr - sr * fit.a) / srr;
   if (is_min ? !(fit.k_l > 0 && fit.k_r > 0) : !(fit.k_l < 0 && fit.k_r < 0)) return fit;
-  for (std::size_t k = lo; k <= hi; ++k) {
-    const double x = (at(k).t - t_v) / w;
-    const double r = at(k).phi - y_ref - fit.a - (x < 0 ? fit.k_l : fit.k_r) * x * x;
-    fit.sse += r * r;
-  }
+  // At the least-squares solution the residual sum of squares is
+  // y'y - b'x (normal equations), so no second pass over the samples.
+  fit.sse = std::max(0.0, yy - (fit.a * y0 + fit.k_l * yl + fit.k_r * yr));
   fit.a += y_ref;
   fit.ok = true;
   return fit;

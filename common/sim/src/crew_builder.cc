@@ -22,8 +22,10 @@ physics::SyntheticRowerParams SeatSyntheticParams(const config::CrewConfig& crew
   return p;
 }
 
-physics::SyntheticRowerRig SeatSyntheticRig(const physics::SeatModel& seat) {
+physics::SyntheticRowerRig SeatSyntheticRig(const physics::CrewBoatModel& model, int i) {
+  const physics::SeatModel& seat = model.seats.at(static_cast<std::size_t>(i));
   physics::SyntheticRowerRig rig;
+  rig.alpha_drive_rad = seat.rig.AlphaForBladeDepth(0, model.y_H_rest, model.blade_depth);
   rig.l_i = seat.rig.oar.l_i;
   rig.l_b = seat.rig.oar.l_b();
   rig.n_oars = seat.rig.n_oars;
@@ -54,7 +56,7 @@ CrewInputs BuildCrewInputs(const config::CrewConfig& crew, const config::Synthet
                                                                  seat.rig.oar.l_i, seat.rig.oar.l_b()));
       in.seat_kind.push_back("rig");
     } else {
-      physics::SyntheticRower rower(SeatSyntheticParams(crew, i, flags), SeatSyntheticRig(seat));
+      physics::SyntheticRower rower(SeatSyntheticParams(crew, i, flags), SeatSyntheticRig(*in.model, i));
       in.seats.push_back(std::make_unique<physics::SyntheticSeat>(rower));
       in.seat_kind.push_back("synthetic");
     }

@@ -23,8 +23,9 @@ struct CrewInputs {
 physics::SyntheticRowerParams SeatSyntheticParams(const config::CrewConfig& crew, int seat,
                                                   const config::SyntheticOverrides& flags);
 
-/// The rig geometry a synthetic rower of seat `i` rows with.
-physics::SyntheticRowerRig SeatSyntheticRig(const physics::SeatModel& seat);
+/// The rig geometry a synthetic rower of seat `i` rows with (the drive's oar
+/// vertical angle puts the blade centre model.blade_depth under water).
+physics::SyntheticRowerRig SeatSyntheticRig(const physics::CrewBoatModel& model, int i);
 
 CrewInputs BuildCrewInputs(const config::CrewConfig& crew, const config::SyntheticOverrides& flags);
 
