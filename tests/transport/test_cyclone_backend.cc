@@ -1,7 +1,7 @@
 // Cyclone DDS backend tests beyond the vendor-parameterised conformance suite:
 // the explicit QoS mapping (read back with dds_qget_*), the errors the backend must
 // throw, and loopback behaviour (burst without loss, late joiners, deadline,
-// liveliness, partitions, a second process). Domain ids 200..216 belong to this file (transport_test_util.h DomainFor() uses 2..199).
+// liveliness, partitions, a second process). Domain ids 200..217 belong to this file (transport_test_util.h DomainFor() uses 2..199).
 #include <dds/dds.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -375,6 +375,24 @@ TEST(CycloneBackend, ReaderDestroyedDuringTrafficStopsCallbacks) {
   stop = true;
   writer.join();
   EXPECT_GT(delivered, 0u);
+}
+
+TEST(CycloneBackend, ParticipantDestroyedBeforeItsReaderAndWriterDoesNotCrash) {
+  // README asks for readers and writers to go first; the backend still must not crash
+  // (their Cyclone entities die with the participant, the reader thread ends).
+  auto p = std::make_unique<Participant>(Config(217));
+  auto r = p->create_reader<RowerSample>("cyc_order", ReliableKeepAll());
+  auto w = p->create_writer<RowerSample>("cyc_order", ReliableKeepAll());
+  ASSERT_TRUE(w->wait_for_readers(1, 5s));
+  w->write(Rower(1, 1, 0.0));
+  ASSERT_TRUE(r->wait_for_samples(1, 5s));
+  p.reset();
+  EXPECT_THROW(w->write(Rower(1, 1, 1.0)), Error);  // the Cyclone writer is gone
+  r.reset();
+  w.reset();
+  Participant again(Config(217));  // the domain was released and can be created again
+  auto r2 = again.create_reader<RowerSample>("cyc_order", ReliableKeepAll());
+  EXPECT_EQ(r2->matched_writers(), 0);
 }
 
 // --- A second process: the same binary, re-run with a filter and an environment flag
