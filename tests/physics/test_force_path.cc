@@ -29,7 +29,7 @@ TEST(ForcePath, RigFilesOfASyntheticCrewRowTheSameRace) {
   sim::CrewInputs in = sim::BuildCrewInputs(crew, flags);
   SimulationOptions opt;
   opt.distance_m = 300.0;
-  opt.output_interval_s = 0.004;  // 250 Hz rig samples
+  opt.output_interval_s = 0.01;  // 100 Hz rig samples
   opt.compute_loads = false;
   std::vector<std::vector<RigSample>> rigs(2);
   CrewBoatSimulator closed(in.model, std::move(in.seats), opt);

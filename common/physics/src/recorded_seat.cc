@@ -9,24 +9,21 @@
 namespace crewsim::physics {
 namespace {
 
-// Catmull-Rom value, first and second derivative at fraction u of interval
-// [t1, t2] with neighbours (t0, y0) and (t3, y3); non-uniform tangents.
+// Uniform cubic B-spline through control points y0..y3 (the samples around
+// the interval [t1, t2]), at fraction u of the interval: value, first and
+// second derivative. C2 across samples (for uniform sampling), so the
+// right-hand side is continuous and the adaptive step control stays valid;
+// it smooths (value at a sample = (y0 + 4 y1 + y2) / 6) and never leaves the
+// range of its four samples (convex weights), so a force never turns negative.
 struct Cubic {
   double f, df, ddf;
 };
 
-Cubic CatmullRom(double t0, double y0, double t1, double y1, double t2, double y2, double t3,
-                 double y3, double t) {
-  const double h = t2 - t1;
-  const double m1 = (y2 - y0) / (t2 - t0);
-  const double m2 = (y3 - y1) / (t3 - t1);
-  const double u = (t - t1) / h, u2 = u * u, u3 = u2 * u;
-  const double f = (2 * u3 - 3 * u2 + 1) * y1 + (u3 - 2 * u2 + u) * h * m1 +
-                   (-2 * u3 + 3 * u2) * y2 + (u3 - u2) * h * m2;
-  const double df = ((6 * u2 - 6 * u) * y1 + (3 * u2 - 4 * u + 1) * h * m1 +
-                     (-6 * u2 + 6 * u) * y2 + (3 * u2 - 2 * u) * h * m2) / h;
-  const double ddf = ((12 * u - 6) * y1 + (6 * u - 4) * h * m1 + (-12 * u + 6) * y2 +
-                      (6 * u - 2) * h * m2) / (h * h);
+Cubic BSpline(double y0, double y1, double y2, double y3, double u, double h) {
+  const double v = 1.0 - u, u2 = u * u, u3 = u2 * u;
+  const double f = (v * v * v * y0 + (3 * u3 - 6 * u2 + 4) * y1 + (-3 * u3 + 3 * u2 + 3 * u + 1) * y2 + u3 * y3) / 6.0;
+  const double df = (-v * v * y0 + (3 * u2 - 4 * u) * y1 + (-3 * u2 + 2 * u + 1) * y2 + u2 * y3) / (2.0 * h);
+  const double ddf = (v * y0 + (3 * u - 2) * y1 + (1 - 3 * u) * y2 + u * y3) / (h * h);
   return {f, df, ddf};
 }
 
@@ -121,14 +118,9 @@ void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKin
   const RigSample& s1 = samples_[i];
   const RigSample& s2 = samples_[i + 1];
   const RigSample& s3 = samples_[std::min(i + 2, n - 1)];
-  // Endpoints reuse the interval's own points as neighbours (one-sided slopes).
-  const double t0 = i > 0 ? s0.t : s1.t - (s2.t - s1.t);
-  const double t3 = i + 2 < n ? s3.t : s2.t + (s2.t - s1.t);
-  auto interp = [&](auto get) {
-    const double y0 = i > 0 ? get(s0) : 2 * get(s1) - get(s2);
-    const double y3 = i + 2 < n ? get(s3) : 2 * get(s2) - get(s1);
-    return CatmullRom(t0, y0, s1.t, get(s1), s2.t, get(s2), t3, y3, tc);
-  };
+  // At the ends the first and last samples are repeated as neighbours.
+  const double h = s2.t - s1.t, u = (tc - s1.t) / h;
+  auto interp = [&](auto get) { return BSpline(get(s0), get(s1), get(s2), get(s3), u, h); };
   const bool outside = t < samples_.front().t || t > samples_.back().t;
   const Cubic x = interp([](const RigSample& s) { return s.x_SF; });
   k.x_SF = x.f;
@@ -152,12 +144,11 @@ void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKin
     OarState& o = k.oar[q];
     const Cubic phi = interp([q](const RigSample& s) { return s.phi[q]; });
     const Cubic alpha = interp([q](const RigSample& s) { return s.alpha[q]; });
-    const double F1 = s1.F[q], F2 = s2.F[q];  // force: linear, never overshoots
-    const double u = (tc - s1.t) / (s2.t - s1.t);
+    const Cubic F = interp([q](const RigSample& s) { return s.F[q]; });
     o.phi = phi.f;
     o.phi_dot = outside ? 0.0 : phi.df;
     o.alpha = alpha.f;
-    o.F = outside ? 0.0 : std::max(0.0, F1 + u * (F2 - F1));
+    o.F = outside ? 0.0 : std::max(0.0, F.f);
     o.F_bn = o.F * l_i_ / l_b_;  // (26) massless lever
     o.cos_phi = std::cos(o.phi);
     o.sin_phi = std::sin(o.phi);

@@ -5,12 +5,14 @@
 // The blade force is the massless-lever image of F (26): F_bn = F l_i / l_b;
 // the water does not push back (no blade slip, as in the paper).
 //
-// Between samples, every signal is a Catmull-Rom cubic in time (C1) whose
-// derivatives give the rates and accelerations (the accelerations jump at
-// sample times; the adaptive step control resolves that). The force is
-// linear between samples, so it never overshoots. Offline this is a centred
-// interpolation; the live integrator uses the same class on its jitter
-// buffer, a delay behind the newest sample (docs/architecture.md).
+// Between samples every signal, the force included, is a uniform cubic
+// B-spline over the four samples around the time (C2 for uniformly sampled
+// rigs): its derivatives give rates and accelerations, the right-hand side
+// stays continuous so the adaptive step control converges, and the convex
+// weights never overshoot (a force stays >= 0). The spline smooths a little:
+// a 5 Hz component sampled at 100 Hz keeps 98 % of its amplitude. Offline
+// the spline is centred; the live integrator uses the same class on its
+// jitter buffer, a delay behind the newest sample (docs/services.md).
 #pragma once
 
 #include <array>
