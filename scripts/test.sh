@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Every test on a fresh Debian 12 machine: installs what is missing, builds,
+# and runs the whole ctest suite (unit, integration, CLI, DDS; the
+# network-namespace tests need root and say so when skipped).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+cd build/release
+ctest --output-on-failure -j 2 --timeout 600
