@@ -20,7 +20,7 @@ TEST(RigSetup, ScullCounterbalanceClosedFormAndSpringMeetsHydrostatics) {
   EXPECT_NEAR(r.F_v_weight, p.m_oar * p.g * p.l_W / p.l_i, 1e-9);
   EXPECT_NEAR(physics::SpringHandForce(r.spring, req.rig, req.alpha_f),
               physics::VerticalHandForce(p, req.alpha_f, false).F_v, 1e-9);
-  EXPECT_NEAR(r.spring.k, 5025.0, 1.0);  // docs/model/force_rendering.md
+  EXPECT_NEAR(r.spring.k, 5025.0, 1.0);  // docs/model.md, section 5
   EXPECT_TRUE(r.amplified.everywhere);
   EXPECT_NEAR(r.amplified.max_excess, 37.0, 0.5);
   const std::string text = FormatRigSetup(req, r);

@@ -5,7 +5,7 @@
 
 namespace crewsim::physics {
 
-/// Drag parameters. Sources in docs/model/hull.md.
+/// Drag parameters. Sources in docs/model.md, section 6.
 struct DragParams {
   /// Water density rho_w, kg/m^3 (fresh water at 20 C, standard tables).
   double rho_w = 998.2;

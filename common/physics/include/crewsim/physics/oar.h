@@ -15,7 +15,7 @@
 //   port oar      (blade at -z):  s_H = (sin phi cos alpha, sin alpha, +cos phi cos alpha)
 // so that p_OHa_H = l_i s_H and p_OBl_H = -l_b s_H (a straight oar).
 //
-// Departures from the paper (docs/model/oar_and_rower.md): our x points to the
+// Departures from the paper (docs/model.md, section 7): our x points to the
 // bow, so (24)-(25) become phi = atan2(x, -z) (starboard) and atan2(x, z)
 // (port) rather than the paper's atan2(x, z) and pi - atan2(x, z); and (26)
 // leaves the blade force's component along the shaft free: we take it zero.

@@ -7,7 +7,7 @@
 // the cluster Y_i, and
 //   (31) z_i = sigma(Y_i) / |mean(Y_i)|
 //   (32) lambda(y) = mean over the included bins of z_i.
-// Definitions the paper leaves open (see docs/model/analysis.md):
+// Definitions the paper leaves open (see docs/model.md, section 8):
 //  - sigma is the sample standard deviation (divisor N - 1, MATLAB's std);
 //  - kResampled (default): each stroke contributes ONE value to each bin, y
 //    interpolated (4-point Lagrange) at the bin centre u_i = (i + 1/2) / n.

@@ -2,7 +2,7 @@
 // work, power, speed, split), computed from sampled signals and the strokes
 // found by SegmentStrokes. Filippeschi & Ruffaldi 2013 (section V) report
 // several of these beside the regularity index; definitions follow common
-// rowing-biomechanics practice (Kleshnev), see docs/model/analysis.md.
+// rowing-biomechanics practice (Kleshnev), see docs/model.md, section 8.
 //
 // Sculling: pass one OarSignals per oar (work and force are summed over the
 // oars, angles averaged); if only the summed handle force is measured, pass one

@@ -27,7 +27,7 @@
 //     first vertex). The window so adapts to the sharpness of each turn. The
 //     error is far below one sample period for smooth phi (< 0.6 ms at 25 Hz);
 //     white angle noise of 0.3 deg gives 2-12 ms RMS (1 kHz to 25 Hz), the
-//     price of not assuming a symmetric turn (docs/model/analysis.md).
+//     price of not assuming a symmetric turn (docs/model.md, section 8).
 //  4. A stroke is emitted once the finish after its next catch is confirmed
 //     (so that catch can no longer be rejected as a wobble), or at Flush().
 //     Strokes whose first catch is the first sample (recording started

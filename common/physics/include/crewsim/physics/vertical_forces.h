@@ -13,7 +13,7 @@
 // weight outboard pushes the hand up, buoyancy pushes it down. Lever arms are
 // measured in the water plane, d = l cos(alpha).
 //
-// Departures (docs/model/force_rendering.md): alpha_0 and alpha_e use the
+// Departures (docs/model.md, section 5): alpha_0 and alpha_e use the
 // exact asin forms of which (4) is the small-angle limit, so that V_s(alpha_e)
 // = 0 and F_s is continuous; (5) is replaced by the moment balance that it
 // abbreviates (the sign of the SPRINT oar's own weight term differs).
