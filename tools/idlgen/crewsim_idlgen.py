@@ -13,7 +13,8 @@ crewsim uses) and writes, into --out:
   cyclonedds/crewsim_cyclonedds/convert.h  neutral <-> idlc C structs (namespace crewsim::msg::cyclonedds)
   cyclonedds/convert.cc
 
-Supported IDL: modules, `const`, `@final`/`@appendable` structs, `@key`,
+Supported IDL: modules, `const`, `@final` structs (`@appendable`/`@mutable` are rejected:
+they cannot interoperate between Fast DDS 2.9 and Cyclone 0.10), `@key`,
 primitive types, string<N>, fixed arrays [N] (one dimension), sequence<Struct, N>,
 nested structs. A topic type is a struct whose first member is `SampleHeader header`.
 Anything else is rejected with the file and line, so the subset cannot drift silently.
@@ -98,14 +99,18 @@ def parse(path):
             continue
         m = re.fullmatch(r"@(final|appendable|mutable)", line)
         if m:
-            if m.group(1) == "mutable":
-                fail(path, n, "@mutable is not supported (Fast DDS 2.9 has no XCDR2)")
+            if m.group(1) != "final":
+                # Measured: Fast DDS 2.9 (fastcdr 1.x) writes only XCDR1, and Cyclone 0.10
+                # refuses XCDR1 for a non-final type (dds_create_topic fails), so an
+                # @appendable or @mutable type could never cross vendors.
+                fail(path, n, f"@{m.group(1)} cannot interoperate: Fast DDS 2.9 speaks only XCDR1 "
+                     "and Cyclone DDS 0.10 rejects XCDR1 for non-final types; use @final")
             pending_ext = m.group(1)
             continue
         m = re.fullmatch(r"struct\s+(\w+)\s*\{", line)
         if m:
             if pending_ext is None:
-                fail(path, n, f"struct {m.group(1)} needs an explicit @final or @appendable")
+                fail(path, n, f"struct {m.group(1)} needs an explicit @final")
             cur = Struct(m.group(1), pending_ext, list(modules), os.path.basename(path))
             pending_ext = None
             continue

@@ -14,8 +14,10 @@ constexpr double kMaxBlockingTime = 2.0;  // s
 // Instances a reader or writer may hold (Fast DDS needs finite limits when max_samples is
 // finite): 8 seats x 8 boats x 16 races, or 1024 processes on the status topic.
 constexpr int32_t kMaxInstances = 1024;
+constexpr int32_t kMaxInstancesKeepAll = 16;  // KEEP_ALL topics (bursts, benchmarks)
 constexpr double kHeartbeatPeriod = 0.05;     // s
 constexpr double kNackResponseDelay = 0.001;  // s
+constexpr double kHeartbeatResponseDelay = 0.001;  // s
 
 eprosima::fastrtps::Duration_t ToDuration(double seconds) {
   if (seconds <= 0.0) return eprosima::fastrtps::c_TimeInfinite;
@@ -60,13 +62,16 @@ void MapCommon(const Qos& in, Q& out) {
     case Qos::History::kKeepAll:
       out.history().kind = dds::KEEP_ALL_HISTORY_QOS;
       out.history().depth = in.depth;
-      CREWSIM_THROW_UNLESS(in.max_samples >= kMaxInstances, "fastdds backend: KEEP_ALL needs Qos.max_samples >= ",
-                           kMaxInstances, " (one per instance), got ", in.max_samples);
-      out.resource_limits().max_samples_per_instance = in.max_samples / kMaxInstances;
+      // Fewer instances for KEEP_ALL: a reliable KEEP_ALL writer blocks once one instance
+      // holds max_samples_per_instance unacknowledged samples, so that limit must be large.
+      CREWSIM_THROW_UNLESS(in.max_samples >= kMaxInstancesKeepAll, "fastdds backend: KEEP_ALL needs Qos.max_samples >= ",
+                           kMaxInstancesKeepAll, " (one per instance), got ", in.max_samples);
+      out.resource_limits().max_samples_per_instance = in.max_samples / kMaxInstancesKeepAll;
       break;
   }
   out.resource_limits().max_samples = in.max_samples;
-  out.resource_limits().max_instances = kMaxInstances;
+  out.resource_limits().max_instances =
+      in.history == Qos::History::kKeepAll ? kMaxInstancesKeepAll : kMaxInstances;
   out.resource_limits().allocated_samples = std::min(in.max_samples, 256);
   out.deadline().period = ToDuration(in.deadline);
   switch (in.liveliness) {
@@ -108,6 +113,8 @@ dds::DataWriterQos MapWriterQos(const Qos& qos) {
 dds::DataReaderQos MapReaderQos(const Qos& qos) {
   dds::DataReaderQos out = dds::DATAREADER_QOS_DEFAULT;
   MapCommon(qos, out);
+  // Answer a heartbeat at once (Fast default 5 ms) so a writer's history drains quickly.
+  out.reliable_reader_qos().times.heartbeatResponseDelay = ToDuration(kHeartbeatResponseDelay);
   out.type_consistency().representation.m_value.clear();
   out.type_consistency().representation.m_value.push_back(dds::XCDR_DATA_REPRESENTATION);
   return out;

@@ -14,6 +14,8 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
         <maxInitialPeersRange>20</maxInitialPeersRange>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="crewsim_loopback">
