@@ -4,3 +4,7 @@ if(TARGET crewsim::transport)
   target_link_libraries(bench_transport PRIVATE crewsim::transport crewsim::transport_backends
     crewsim_warnings)
 endif()
+
+# Physics: one right-hand side, one 10 s piece, a 2000 m race per boat class.
+add_executable(bench_physics bench_physics.cc)
+target_link_libraries(bench_physics PRIVATE crewsim::sim benchmark::benchmark crewsim_warnings)
