@@ -139,3 +139,11 @@ else()
   message(STATUS "crewsim: Cyclone DDS backend disabled (CycloneDDS/idlc not found)")
 endif()
 message(STATUS "crewsim transport backends: ${CREWSIM_TRANSPORT_VENDORS}")
+
+# --- physics <-> message conversions (the one place; no DDS header) ---
+if(TARGET crewsim::physics)
+  add_library(crewsim_msg_physics STATIC ${CMAKE_CURRENT_SOURCE_DIR}/msg_physics/src/convert.cc)
+  add_library(crewsim::msg_physics ALIAS crewsim_msg_physics)
+  target_include_directories(crewsim_msg_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/msg_physics/include)
+  target_link_libraries(crewsim_msg_physics PUBLIC crewsim::msg crewsim::physics PRIVATE crewsim_warnings)
+endif()
