@@ -8,3 +8,7 @@ foreach(dir config sim transport race session)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The live-session apps need the DDS transport.
+if(TARGET crewsim::transport AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
+  add_subdirectory(apps)
+endif()

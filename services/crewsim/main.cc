@@ -9,6 +9,9 @@
 #ifdef CREWSIM_HAVE_TRANSPORT
 #include "crewsim/transport/cli_commands.h"
 #endif
+#ifdef CREWSIM_HAVE_APPS
+#include "crewsim/apps/commands.h"
+#endif
 
 namespace {
 
@@ -21,6 +24,13 @@ constexpr const char* kUsage =
 #ifdef CREWSIM_HAVE_TRANSPORT
     "  topics     list the DDS topics of a live session\n"
     "  echo       print live samples of a DDS topic\n"
+#endif
+#ifdef CREWSIM_HAVE_APPS
+    "  launch     start every process of a session here (crewsim launch FILE [--dds V])\n"
+    "  station    one rig's rower samples onto DDS (one per seat)\n"
+    "  integrator one crew boat over DDS (one per crew)\n"
+    "  opponents  the session's virtual opponents over DDS\n"
+    "  race       race control over DDS; prints the results at the finish\n"
 #endif
     "\n"
     "Run 'crewsim <command> --help' for the options of a command.\n";
@@ -42,6 +52,13 @@ int main(int argc, char** argv) {
 #ifdef CREWSIM_HAVE_TRANSPORT
   if (cmd == "topics") return crewsim::transport::RunTopicsCommand(argc - 1, argv + 1);
   if (cmd == "echo") return crewsim::transport::RunEchoCommand(argc - 1, argv + 1);
+#endif
+#ifdef CREWSIM_HAVE_APPS
+  if (cmd == "launch") return crewsim::apps::RunLaunchCommand(argc - 1, argv + 1);
+  if (cmd == "station") return crewsim::apps::RunStationCommand(argc - 1, argv + 1);
+  if (cmd == "integrator") return crewsim::apps::RunIntegratorCommand(argc - 1, argv + 1);
+  if (cmd == "opponents") return crewsim::apps::RunOpponentsCommand(argc - 1, argv + 1);
+  if (cmd == "race") return crewsim::apps::RunRaceCommand(argc - 1, argv + 1);
 #endif
   std::fprintf(stderr, "crewsim: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return crewsim::cli::kExitUsage;

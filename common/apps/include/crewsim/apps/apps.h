@@ -1,0 +1,117 @@
+// The processes of a live session over DDS, as library classes (the crewsim
+// subcommands are thin mains around them):
+//
+//   StationApp     one per rig: a StationCore (synthetic rower or rig-file
+//                  replay) publishing RowerSample for its crew and seat at
+//                  rates.seat_sample_hz, on the race clock.
+//   IntegratorApp  one per crew boat: RowerSample -> IntegratorCore ->
+//                  BoatState (rates.boat_state_hz), SeatLoads, StrokeMetrics.
+//                  Held at the start line (distance 0) until the start.
+//   OpponentsApp   every virtual opponent of the session (or one): BoatState
+//                  like any crew, held until the start.
+//   RaceApp        race control for every race of the session (keyed by race
+//                  id): arms, starts the countdown at once, publishes RaceState
+//                  (durable: it carries t_start_ns, the session clock), prints
+//                  the results at the finish and returns.
+//
+// Run() blocks until the work is done or Stop() (async-signal-safe: the mains
+// call it from SIGINT/SIGTERM) and returns a process exit code. Every app
+// prints one "counters:" line to stdout when it ends.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crewsim/race/launcher.h"
+#include "crewsim/race/session_file.h"
+#include "crewsim/transport/participant_config.h"
+
+namespace crewsim::apps {
+
+/// What every app of a session takes from the command line.
+struct AppOptions {
+  std::string session_path;                 ///< the session file (required)
+  std::optional<transport::Vendor> vendor;  ///< --dds: overrides the file's dds.vendor
+  int domain = -1;                          ///< --domain: overrides dds.domain (-1: the file's)
+  double speed = 1.0;                       ///< --speed: session seconds per wall second, [0.1, 20]
+  void validate() const;
+};
+
+/// The participant of an app: the session's vendor, domain, network, with overrides.
+transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, const AppOptions& o,
+                                                   const std::string& name);
+
+/// Fault injection for the end-to-end tests (a station's network going
+/// silent, a station sending garbage). Times are race time, s.
+struct StationFaults {
+  double silent_at = -1.0;   ///< from here, samples are produced but not published (< 0: never)
+  double silent_for = 0.0;   ///< s of silence
+  double garbage_at = -1.0;  ///< here, publish one NaN, one out-of-range and one backwards-in-time sample (< 0: never)
+};
+
+class App {
+ public:
+  virtual ~App() = default;
+  virtual int Run() = 0;
+  void Stop() { stop_.store(true); }
+  bool stopping() const { return stop_.load(); }
+
+ private:
+  std::atomic<bool> stop_{false};
+};
+
+class StationApp : public App {
+ public:
+  StationApp(AppOptions o, std::string crew, int seat, StationFaults faults = {});
+  int Run() override;
+
+ private:
+  AppOptions o_;
+  std::string crew_;
+  int seat_;
+  StationFaults faults_;
+};
+
+class IntegratorApp : public App {
+ public:
+  IntegratorApp(AppOptions o, std::string crew);
+  int Run() override;
+
+ private:
+  AppOptions o_;
+  std::string crew_;
+};
+
+class OpponentsApp : public App {
+ public:
+  /// `only`: one opponent id ("" = every opponent of the session).
+  OpponentsApp(AppOptions o, std::string only = {});
+  int Run() override;
+
+ private:
+  AppOptions o_;
+  std::string only_;
+};
+
+class RaceApp : public App {
+ public:
+  explicit RaceApp(AppOptions o);
+  int Run() override;
+
+ private:
+  AppOptions o_;
+};
+
+/// `crewsim launch`: the processes of a session.
+struct LaunchOptions {
+  AppOptions app;
+  std::string exe;  ///< the crewsim executable the children run (absolute path)
+};
+/// race (terminal), opponents (if any), one integrator per crew, one station
+/// per seat; each `exe <role> --session FILE [--dds V] [--domain N] --speed S ...`.
+std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, const LaunchOptions& o);
+
+}  // namespace crewsim::apps

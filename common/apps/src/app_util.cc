@@ -1,0 +1,73 @@
+#include "app_util.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "crewsim/util/check.h"
+
+namespace crewsim::apps {
+
+void AppOptions::validate() const {
+  CREWSIM_THROW_UNLESS(!session_path.empty(), "AppOptions.session_path: required (--session FILE)");
+  util::RequireInRange("AppOptions", "speed", speed, 0.1, 20.0);
+  CREWSIM_THROW_UNLESS(domain >= -1 && domain <= 230, "AppOptions.domain: ", domain, " is outside [0, 230]");
+}
+
+transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, const AppOptions& o,
+                                                   const std::string& name) {
+  transport::ParticipantConfig c;
+  c.vendor = o.vendor ? *o.vendor : transport::ParseVendor(race::DdsVendorName(s.vendor));
+  c.domain_id = o.domain >= 0 ? o.domain : s.domain;
+  c.network_profile = s.network;
+  c.name = name.substr(0, 60);
+  c.validate();
+  return c;
+}
+
+RaceWatch::RaceWatch(transport::Participant& p) {
+  reader_ = p.create_reader<msg::RaceState>([this](const msg::RaceState& m) {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto& r = races_[m.race_id];
+    if (m.t_start_ns != 0) r.first = m.t_start_ns;
+    r.second = m.phase;
+  });
+}
+
+std::int64_t RaceWatch::t_start_ns(std::uint32_t race) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = races_.find(race);
+  return it == races_.end() ? 0 : it->second.first;
+}
+
+std::uint8_t RaceWatch::phase(std::uint32_t race) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = races_.find(race);
+  return it == races_.end() ? msg::kRaceIdle : it->second.second;
+}
+
+std::int64_t RaceWatch::WaitForStart(std::uint32_t race, const App& app) const {
+  while (!app.stopping()) {
+    const std::int64_t t = t_start_ns(race);
+    if (t != 0) return t;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return 0;
+}
+
+void SleepUntilNs(std::int64_t t_ns, const App* app) {
+  constexpr std::int64_t kSlice = 50'000'000;
+  for (;;) {
+    const std::int64_t left = t_ns - transport::NowNs();
+    if (left <= 0 || (app != nullptr && app->stopping())) return;
+    std::this_thread::sleep_for(std::chrono::nanoseconds(std::min(left, kSlice)));
+  }
+}
+
+void LogLine(const std::string& role, const std::string& text) {
+  std::fprintf(stderr, "crewsim %s: %s\n", role.c_str(), text.c_str());
+  std::fflush(stderr);
+}
+
+}  // namespace crewsim::apps

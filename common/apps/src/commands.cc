@@ -1,0 +1,237 @@
+// The crewsim subcommands station, integrator, opponents, race, launch (commands.h).
+#include "crewsim/apps/commands.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "crewsim/apps/apps.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::apps {
+namespace {
+
+struct Usage : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Parsed {
+  std::map<std::string, std::string> flags;
+  std::vector<std::string> positional;
+  bool help = false;
+};
+
+Parsed Parse(int argc, char** argv, const std::set<std::string>& known) {
+  Parsed p;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      p.help = true;
+      continue;
+    }
+    if (a.rfind("--", 0) != 0) {
+      p.positional.push_back(a);
+      continue;
+    }
+    std::string name = a.substr(2), value;
+    const auto eq = name.find('=');
+    if (eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    } else {
+      if (i + 1 >= argc) throw Usage("--" + name + " needs a value");
+      value = argv[++i];
+    }
+    if (!known.count(name)) throw Usage("unknown flag --" + name);
+    p.flags[name] = value;
+  }
+  return p;
+}
+
+double Number(const Parsed& p, const std::string& name, double fallback) {
+  auto it = p.flags.find(name);
+  if (it == p.flags.end()) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  if (end == it->second.c_str() || *end != '\0') throw Usage("--" + name + ": not a number: '" + it->second + "'");
+  return v;
+}
+
+std::string Str(const Parsed& p, const std::string& name, const std::string& fallback = {}) {
+  auto it = p.flags.find(name);
+  return it == p.flags.end() ? fallback : it->second;
+}
+
+AppOptions Common(const Parsed& p) {
+  AppOptions o;
+  o.session_path = Str(p, "session");
+  if (o.session_path.empty() && !p.positional.empty()) o.session_path = p.positional[0];
+  if (o.session_path.empty()) throw Usage("--session FILE is required");
+  if (p.flags.count("dds")) {
+    try {
+      o.vendor = transport::ParseVendor(Str(p, "dds"));
+    } catch (const std::exception& e) {
+      throw Usage(std::string("--dds: ") + e.what());
+    }
+  }
+  o.domain = static_cast<int>(Number(p, "domain", -1));
+  o.speed = Number(p, "speed", 1.0);
+  return o;
+}
+
+const std::set<std::string> kCommonFlags{"session", "dds", "domain", "speed"};
+std::set<std::string> With(std::initializer_list<std::string> extra) {
+  std::set<std::string> s = kCommonFlags;
+  s.insert(extra);
+  return s;
+}
+
+std::atomic<App*> g_app{nullptr};
+extern "C" void OnSignal(int) {
+  if (App* a = g_app.load()) a->Stop();
+}
+
+int RunApp(App& app) {
+  g_app.store(&app);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const int rc = app.Run();
+  g_app.store(nullptr);
+  return rc;
+}
+
+/// Runs `body`, mapping usage errors to 2 and every other error to 1 (one line on stderr).
+template <class F>
+int Guard(const char* cmd, const char* usage, int argc, char** argv, const std::set<std::string>& flags, F body) {
+  try {
+    Parsed p = Parse(argc, argv, flags);
+    if (p.help) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    return body(p);
+  } catch (const Usage& e) {
+    std::fprintf(stderr, "crewsim %s: %s\n%s", cmd, e.what(), usage);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crewsim %s: %s\n", cmd, e.what());
+    return 1;
+  }
+}
+
+constexpr const char* kCommonHelp =
+    "  --session FILE  the session file (deploy/sessions/*.yaml)\n"
+    "  --dds V         fastdds | cyclonedds (overrides the file's dds.vendor)\n"
+    "  --domain N      DDS domain id (overrides dds.domain)\n"
+    "  --speed X       session seconds per wall second, 0.1..20 (default 1)\n";
+
+}  // namespace
+
+int RunStationCommand(int argc, char** argv) {
+  static const std::string usage = std::string(
+                                       "usage: crewsim station --session FILE --crew ID --seat N [options]\n"
+                                       "  publishes one seat's rower samples (synthetic rower or rig file)\n") +
+                                   kCommonHelp +
+                                   "  --silent-at T --silent-for D  test fault: publish nothing for D s from race time T\n"
+                                   "  --garbage-at T  test fault: publish NaN, out-of-range, backwards samples at T\n";
+  return Guard("station", usage.c_str(), argc, argv, With({"crew", "seat", "silent-at", "silent-for", "garbage-at"}),
+               [&](const Parsed& p) {
+                 AppOptions o = Common(p);
+                 if (Str(p, "crew").empty()) throw Usage("--crew ID is required");
+                 if (!p.flags.count("seat")) throw Usage("--seat N is required");
+                 StationFaults f;
+                 f.silent_at = Number(p, "silent-at", -1.0);
+                 f.silent_for = Number(p, "silent-for", 0.0);
+                 f.garbage_at = Number(p, "garbage-at", -1.0);
+                 StationApp app(o, Str(p, "crew"), static_cast<int>(Number(p, "seat", 1)), f);
+                 return RunApp(app);
+               });
+}
+
+int RunIntegratorCommand(int argc, char** argv) {
+  static const std::string usage =
+      std::string("usage: crewsim integrator --session FILE --crew ID [options]\n"
+                  "  integrates one crew boat from its stations' samples\n") +
+      kCommonHelp;
+  return Guard("integrator", usage.c_str(), argc, argv, With({"crew"}), [&](const Parsed& p) {
+    AppOptions o = Common(p);
+    if (Str(p, "crew").empty()) throw Usage("--crew ID is required");
+    IntegratorApp app(o, Str(p, "crew"));
+    return RunApp(app);
+  });
+}
+
+int RunOpponentsCommand(int argc, char** argv) {
+  static const std::string usage = std::string(
+                                       "usage: crewsim opponents --session FILE [--id ID] [options]\n"
+                                       "  rows the session's virtual opponents (all, or --id)\n") +
+                                   kCommonHelp;
+  return Guard("opponents", usage.c_str(), argc, argv, With({"id"}), [&](const Parsed& p) {
+    OpponentsApp app(Common(p), Str(p, "id"));
+    return RunApp(app);
+  });
+}
+
+int RunRaceCommand(int argc, char** argv) {
+  static const std::string usage = std::string(
+                                       "usage: crewsim race --session FILE [options]\n"
+                                       "  race control for every race of the session; prints the results\n") +
+                                   kCommonHelp;
+  return Guard("race", usage.c_str(), argc, argv, kCommonFlags, [&](const Parsed& p) {
+    RaceApp app(Common(p));
+    return RunApp(app);
+  });
+}
+
+int RunLaunchCommand(int argc, char** argv) {
+  static const std::string usage =
+      std::string("usage: crewsim launch FILE [--dds fastdds|cyclonedds] [--domain N] [--speed X]\n"
+                  "  starts every process of a session here, shows their status, stops them all\n"
+                  "  on Ctrl-C or when the race ends\n");
+  return Guard("launch", usage.c_str(), argc, argv, kCommonFlags, [&](const Parsed& p) {
+    LaunchOptions lo;
+    lo.app = Common(p);
+    lo.app.validate();
+    const race::SessionFile s = race::LoadSessionFile(lo.app.session_path);
+    lo.app.session_path = s.path;
+    char exe[4096];
+    const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    CREWSIM_THROW_UNLESS(n > 0, "launch: cannot find the crewsim executable (/proc/self/exe)");
+    exe[n] = '\0';
+    lo.exe = exe;
+    const auto specs = BuildLaunchSpecs(s, lo);
+    std::printf("crewsim launch: session '%s', %zu processes, dds %s, domain %d, speed %g\n", s.name.c_str(),
+                specs.size(), lo.app.vendor ? std::string(transport::VendorName(*lo.app.vendor)).c_str()
+                                            : race::DdsVendorName(s.vendor),
+                lo.app.domain >= 0 ? lo.app.domain : s.domain, lo.app.speed);
+    std::fflush(stdout);
+    race::LauncherOptions opt;
+    std::map<std::string, race::ProcState> seen;
+    opt.on_status = [&](const std::vector<race::ProcessStatus>& all) {
+      for (const auto& st : all) {
+        auto it = seen.find(st.name);
+        if (it != seen.end() && it->second == st.state) continue;
+        seen[st.name] = st.state;
+        std::printf("launch | %s\n", race::FormatStatus(st).c_str());
+      }
+      std::fflush(stdout);
+    };
+    race::Launcher launcher(opt);
+    race::Launcher::InstallSignalHandlers(&launcher);
+    launcher.Start(specs);
+    const int rc = launcher.Run();
+    race::Launcher::InstallSignalHandlers(nullptr);
+    std::printf("crewsim launch: all processes stopped, exit %d\n", rc);
+    return rc;
+  });
+}
+
+}  // namespace crewsim::apps

@@ -1,0 +1,41 @@
+// The processes of `crewsim launch` (apps.h).
+#include <cstdio>
+
+#include "crewsim/apps/apps.h"
+
+namespace crewsim::apps {
+
+std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, const LaunchOptions& o) {
+  auto common = [&](const std::string& role) {
+    std::vector<std::string> argv{o.exe, role, "--session", o.app.session_path};
+    if (o.app.vendor) {
+      argv.push_back("--dds");
+      argv.emplace_back(transport::VendorName(*o.app.vendor));
+    }
+    if (o.app.domain >= 0) {
+      argv.push_back("--domain");
+      argv.push_back(std::to_string(o.app.domain));
+    }
+    char speed[32];
+    std::snprintf(speed, sizeof speed, "%.17g", o.app.speed);
+    argv.push_back("--speed");
+    argv.emplace_back(speed);
+    return argv;
+  };
+  std::vector<race::ProcessSpec> specs;
+  specs.push_back({"race", common("race"), true});
+  if (!s.opponents.empty()) specs.push_back({"opponents", common("opponents"), false});
+  for (const auto& c : s.crews) {
+    auto argv = common("integrator");
+    argv.insert(argv.end(), {"--crew", c.id});
+    specs.push_back({"integrator/" + c.id, argv, false});
+    for (std::size_t i = 0; i < c.seats.size(); ++i) {
+      auto a = common("station");
+      a.insert(a.end(), {"--crew", c.id, "--seat", std::to_string(i + 1)});
+      specs.push_back({"station/" + c.id + "/" + std::to_string(i + 1), a, false});
+    }
+  }
+  return specs;
+}
+
+}  // namespace crewsim::apps

@@ -1,0 +1,111 @@
+// StationApp: one rig's samples onto DDS on the race clock (apps.h).
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "app_util.h"
+#include "crewsim/apps/messages.h"
+#include "crewsim/apps/session_clock.h"
+#include "crewsim/sim/crew_builder.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::apps {
+
+StationApp::StationApp(AppOptions o, std::string crew, int seat, StationFaults faults)
+    : o_(std::move(o)), crew_(std::move(crew)), seat_(seat), faults_(faults) {}
+
+int StationApp::Run() {
+  o_.validate();
+  const race::SessionFile s = race::LoadSessionFile(o_.session_path);
+  const race::SessionCrew* crew = s.FindCrew(crew_);
+  CREWSIM_THROW_UNLESS(crew != nullptr, "station: session '", s.name, "' has no crew '", crew_, "'");
+  const int n_seats = static_cast<int>(crew->seats.size());
+  CREWSIM_THROW_UNLESS(seat_ >= 1 && seat_ <= n_seats, "station: crew '", crew_, "' has seats 1..", n_seats,
+                       ", not ", seat_);
+  const race::RaceParams* rp = s.RaceOf(crew_);
+  CREWSIM_THROW_UNLESS(rp != nullptr, "station: crew '", crew_, "' is in no race");
+  const std::uint32_t race = RaceNumber(s, rp->id);
+  const std::uint32_t boat = BoatNumber(s, crew_);
+  const std::string role = "station " + crew_ + "/" + std::to_string(seat_);
+  const auto& seat_spec = crew->seats[static_cast<std::size_t>(seat_ - 1)];
+  const double rate = s.rates.seat_sample_hz;
+
+  // The source, built as `crewsim simulate` builds the seat.
+  std::unique_ptr<session::StationSource> source;
+  const auto pdd = physics::MakePdd(physics::PddFlywheel::kConcept2, 5);
+  if (seat_spec.input == race::SeatInput::kRig) {
+    source = std::make_unique<session::RigFileReplaySource>(
+        session::RigFileReplaySource::FromFile(seat_spec.body.rig_file, pdd));
+  } else {
+    CREWSIM_THROW_UNLESS(seat_spec.input == race::SeatInput::kSynthetic, role,
+                         ": line-protocol seats are not wired to DDS yet (use source: synthetic or rig)");
+    const sim::CrewInputs inputs = sim::BuildCrewInputs(crew->crew, {});
+    session::SyntheticSourceOptions so;
+    so.sample_rate_hz = rate;
+    source = std::make_unique<session::SyntheticStationSource>(
+        sim::SeatSyntheticParams(crew->crew, seat_ - 1, {}), sim::SeatSyntheticRig(*inputs.model, seat_ - 1), so);
+  }
+
+  transport::Participant p(MakeParticipantConfig(s, o_, "station-" + crew_ + "-" + std::to_string(seat_)));
+  auto writer = p.create_writer<msg::RowerSample>();
+  std::atomic<double> boat_speed{0.0};
+  auto speed_reader = p.create_reader<msg::BoatState>([&](const msg::BoatState& b) {
+    if (b.boat_id == boat) boat_speed.store(b.speed);
+  });
+  RaceWatch watch(p);
+
+  session::StationOptions so;
+  so.crew = crew_;
+  so.seat = seat_;
+  so.station_id = writer->writer_id();
+  so.rate_hz = rate;
+  session::StationCore core(std::move(source), so, pdd, {}, [&](const std::string& l) { LogLine("station", l); });
+
+  const std::int64_t t0 = watch.WaitForStart(race, *this);
+  if (t0 == 0) return 0;
+  const SessionClock clock{t0, o_.speed};
+  LogLine(role, "start signal heard; publishing at " + std::to_string(rate) + " Hz");
+
+  std::uint64_t withheld = 0;
+  bool garbage_sent = false;
+  auto emit = [&](const session::RowerSampleOut& out) {
+    if (faults_.silent_at >= 0.0 && out.t >= faults_.silent_at && out.t < faults_.silent_at + faults_.silent_for) {
+      ++withheld;
+      return;
+    }
+    writer->write(ToMsg(out, boat));
+    if (!garbage_sent && faults_.garbage_at >= 0.0 && out.t >= faults_.garbage_at) {
+      garbage_sent = true;
+      msg::RowerSample g = ToMsg(out, boat);
+      g.t = out.t + 0.5 / rate;
+      g.phi[0] = std::numeric_limits<double>::quiet_NaN();  // non-finite
+      writer->write(g);
+      g = ToMsg(out, boat);
+      g.t = out.t + 0.5 / rate;
+      g.F_handle[0] = 1e6;  // out of range
+      writer->write(g);
+      g = ToMsg(out, boat);
+      g.t = out.t - 1.0;  // time going backwards
+      writer->write(g);
+      LogLine(role, "fault injection: sent 3 garbage samples at t = " + std::to_string(out.t));
+    }
+  };
+  // Wake just after each sample's slot on the wall clock.
+  std::int64_t k = static_cast<std::int64_t>(std::floor(std::max(0.0, clock.Now()) * rate));
+  while (!stopping()) {
+    core.SetBoatSpeed(boat_speed.load());
+    core.Poll(clock.Now(), emit);
+    if (core.finished()) break;
+    ++k;
+    SleepUntilNs(clock.WallNs(static_cast<double>(k) / rate) + 100000, this);
+  }
+  const auto& c = core.counters();
+  std::printf("counters: station %s/%d emitted=%llu withheld=%llu rejected=%llu decimated=%llu\n", crew_.c_str(), seat_,
+              static_cast<unsigned long long>(c.emitted), static_cast<unsigned long long>(withheld),
+              static_cast<unsigned long long>(c.rejected.total()), static_cast<unsigned long long>(c.decimated));
+  std::fflush(stdout);
+  return 0;
+}
+
+}  // namespace crewsim::apps
