@@ -47,3 +47,8 @@ if(TARGET transport_test_netns AND TARGET crewsim-dds-tools)
     CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")
   add_dependencies(transport_test_netns crewsim-dds-tools)
 endif()
+
+# End-to-end sessions over DDS (needs the apps and the crewsim executable).
+if(TARGET crewsim::apps AND TARGET crewsim)
+  add_subdirectory(e2e)
+endif()

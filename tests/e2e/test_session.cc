@@ -1,0 +1,96 @@
+// End-to-end: a 2x of two station processes, its integrator, two pace boats
+// and the race service over real DDS participants (Fast DDS, Cyclone DDS, and
+// stations on one vendor with the integrator on the other); a recorder in the
+// test process on every topic. Checks: finish order, the crew's finish time
+// against `crewsim simulate` on the recorded samples, no sequence gap on the
+// reliable per-sample topics, loads for every seat, clean exit.
+#include "e2e_harness.h"
+
+namespace crewsim::e2e {
+namespace {
+
+std::string SessionYaml(int domain) {
+  return "session: e2e-2x\n"
+         "dds: {vendor: fastdds, domain: " + std::to_string(domain) + ", network: loopback}\n"
+         "rates: {seat_sample_hz: 100, boat_state_hz: 100, race_state_hz: 10}\n"
+         "crews:\n"
+         "  - id: duo\n"
+         "    boat: 2x\n"
+         "    seats:\n"
+         "      - {name: A, height_m: 1.78, mass_kg: 74, rate_spm: 32, power_W: 250}\n"
+         "      - {name: B, height_m: 1.90, mass_kg: 88, rate_spm: 31, power_W: 300, start_delay_s: 0.02}\n"
+         "opponents:\n"
+         "  - {id: fast, kind: pace, split_500m_s: 80}\n"
+         "  - {id: slow, kind: pace, split_500m_s: 150}\n"
+         "races:\n"
+         "  - {id: heat, distance_m: 100, countdown_s: 3, lanes: [duo, fast, slow], dnf_timeout_s: 5, max_duration_s: 60}\n";
+}
+
+// The crew's finish time over DDS against the offline run on the same samples.
+// Measured on this machine over 100 m: -0.007 % (Fast DDS). The bound is the
+// known ~0.5 % sensitivity of the physics core with rig-driven seats to its
+// step sequence (docs/services.md: the same samples at rtol 1e-6..1e-9 spread
+// by ~0.8 %), which a live run (ticks at wall-clock times) cannot avoid.
+constexpr double kFinishRelTol = 0.005;
+
+void CheckRun(const SessionRun& run, const std::string& tag) {
+  EXPECT_FALSE(run.timed_out);
+  EXPECT_EQ(run.exit_code, 0);
+  const auto order = FinishOrder(run);
+  ASSERT_EQ(order.size(), 3u);
+  EXPECT_EQ(order[0], "fast");
+  EXPECT_EQ(order[1], "duo");
+  EXPECT_EQ(order[2], "slow");
+  // Pace boats: closed form d = V (t - tau (1 - e^{-t/tau})) ~ V (t - tau): 100 m at 80 s/500 m in 18 s.
+  EXPECT_NEAR(FinishTime(run, "fast"), 100.0 / (500.0 / 80.0) + 2.0, 0.05);
+  EXPECT_NEAR(FinishTime(run, "slow"), 100.0 / (500.0 / 150.0) + 2.0, 0.05);
+  const double live = FinishTime(run, "duo");
+  const double offline = OfflineFinish(run, "duo", 100.0);
+  std::printf("%s: duo finish over DDS %.4f s, crewsim simulate on the recorded samples %.4f s (%.3f %%); "
+              "rower samples %llu (lost %llu), seat loads %llu (lost %llu), boat states %llu (lost %llu)\n",
+              tag.c_str(), live, offline, 100.0 * (live - offline) / offline,
+              static_cast<unsigned long long>(run.samples_status.samples),
+              static_cast<unsigned long long>(run.samples_status.lost),
+              static_cast<unsigned long long>(run.loads_status.samples),
+              static_cast<unsigned long long>(run.loads_status.lost),
+              static_cast<unsigned long long>(run.states_status.samples),
+              static_cast<unsigned long long>(run.states_status.lost));
+  ASSERT_GT(offline, 0.0);
+  EXPECT_NEAR(live, offline, kFinishRelTol * offline);
+  // Reliable topics: every sequence number arrived, and the integrator used every sample.
+  EXPECT_GT(run.samples_status.samples, 2000u);
+  EXPECT_EQ(run.samples_status.lost, 0u);
+  EXPECT_EQ(run.loads_status.lost, 0u);
+  // A sample later than the 30 ms jitter buffer is dropped by the integrator (and
+  // then missing from its input but not from the offline run's): rare on an idle
+  // host (0 in most runs), a few under ctest -j2 load; bounded at 0.5 %.
+  EXPECT_LE(run.Counter("integrator/duo", "late_dropped"), run.Counter("integrator/duo", "accepted") / 200);
+  EXPECT_EQ(run.Counter("integrator/duo", "rejected_invalid"), 0);
+  EXPECT_GT(run.Counter("integrator/duo", "accepted"), 2000);
+  ExpectLoadsForEverySeat(run, "duo");
+}
+
+TEST(E2eSession, FastDds) {
+  const SessionRun run = RunSession("fast", SessionYaml(151), 151, transport::Vendor::kFastDds);
+  CheckRun(run, "fastdds");
+  RemoveDir(run);
+}
+
+TEST(E2eSession, CycloneDds) {
+  const SessionRun run = RunSession("cyclone", SessionYaml(152), 152, transport::Vendor::kCycloneDds);
+  CheckRun(run, "cyclonedds");
+  RemoveDir(run);
+}
+
+TEST(E2eSession, StationsFastIntegratorCyclone) {
+  const SessionRun run = RunSession("mixed", SessionYaml(153), 153, transport::Vendor::kFastDds,
+                             [](std::vector<race::ProcessSpec>& specs) {
+                               SetVendor(specs, "integrator/", transport::Vendor::kCycloneDds);
+                               SetVendor(specs, "race", transport::Vendor::kCycloneDds);
+                             });
+  CheckRun(run, "mixed (stations fastdds, integrator + race cyclonedds)");
+  RemoveDir(run);
+}
+
+}  // namespace
+}  // namespace crewsim::e2e
