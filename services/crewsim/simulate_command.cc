@@ -44,9 +44,10 @@ constexpr const char* kHelp =
     "exit codes: 0 success, 1 simulation or file error, 2 bad command line\n";
 
 std::string Clock(double s) {
-  const int m = static_cast<int>(s / 60.0);
+  if (!std::isfinite(s)) return "-:--.-";
+  const long tenths = std::lround(s * 10.0);  // round once, so 59.96 s shows as 1:00.0
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%d:%04.1f", m, s - 60.0 * m);
+  std::snprintf(buf, sizeof(buf), "%ld:%02ld.%ld", tenths / 600, (tenths / 10) % 60, tenths % 10);
   return buf;
 }
 

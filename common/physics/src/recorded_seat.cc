@@ -84,6 +84,18 @@ bool RecordedSeat::Push(const RigSample& s, std::string* why) {
   return true;
 }
 
+double RecordedSeat::GridPeriod() const {
+  // The rig's sample period: the median of the first (up to 15) intervals.
+  if (grid_h_ > 0.0 && grid_from_ == samples_.front().t) return grid_h_;
+  std::array<double, 15> d{};
+  std::size_t m = 0;
+  for (std::size_t i = 0; i + 1 < samples_.size() && m < d.size(); ++i) d[m++] = samples_[i + 1].t - samples_[i].t;
+  std::nth_element(d.begin(), d.begin() + static_cast<long>(m / 2), d.begin() + static_cast<long>(m));
+  grid_h_ = d[m / 2];
+  grid_from_ = samples_.front().t;
+  return grid_h_;
+}
+
 bool RecordedSeat::PresentAt(double t) const {
   return !samples_.empty() && t - samples_.back().t <= live_opt_.timeout_s && t >= samples_.front().t - 1e-9;
 }
@@ -109,18 +121,36 @@ void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKin
     return;
   }
   const double tc = std::clamp(t, samples_.front().t, samples_.back().t);
-  // Find interval [i, i+1] containing tc, starting from the cursor.
+  // The B-spline lives on a fixed uniform grid g_k = t_ref + k h (the rig's
+  // sample period); its control values are the samples linearly interpolated
+  // at the grid points. For uniformly sampled rigs these are the samples
+  // themselves; a jittered or gapped stream (a lost packet) still gives a C2
+  // signal, with the gap bridged linearly.
+  const double h = GridPeriod();
+  const double t_ref = samples_.front().t;
+  const double g = std::floor((tc - t_ref) / h);
+  const double u = (tc - t_ref) / h - g;
+  struct Bracket {
+    std::size_t a;
+    double w;  // value = (1 - w) y[a] + w y[a + 1]
+  };
+  std::array<Bracket, 4> br{};
   std::size_t i = std::min(cursor_, n - 2);
-  while (i + 2 < n && samples_[i + 1].t <= tc) ++i;
-  while (i > 0 && samples_[i].t > tc) --i;
-  cursor_ = i;
-  const RigSample& s0 = samples_[i > 0 ? i - 1 : 0];
-  const RigSample& s1 = samples_[i];
-  const RigSample& s2 = samples_[i + 1];
-  const RigSample& s3 = samples_[std::min(i + 2, n - 1)];
-  // At the ends the first and last samples are repeated as neighbours.
-  const double h = s2.t - s1.t, u = (tc - s1.t) / h;
-  auto interp = [&](auto get) { return BSpline(get(s0), get(s1), get(s2), get(s3), u, h); };
+  for (int j = 0; j < 4; ++j) {
+    const double tg = std::clamp(t_ref + (g - 1.0 + j) * h, samples_.front().t, samples_.back().t);
+    while (i + 2 < n && samples_[i + 1].t <= tg) ++i;
+    while (i > 0 && samples_[i].t > tg) --i;
+    if (j == 1) cursor_ = i;
+    const double span = samples_[i + 1].t - samples_[i].t;
+    br[static_cast<std::size_t>(j)] = {i, std::clamp((tg - samples_[i].t) / span, 0.0, 1.0)};
+  }
+  auto at = [&](const Bracket& b, auto get) {
+    return (1.0 - b.w) * get(samples_[b.a]) + b.w * get(samples_[b.a + 1]);
+  };
+  auto interp = [&](auto get) {
+    return BSpline(at(br[0], get), at(br[1], get), at(br[2], get), at(br[3], get), u, h);
+  };
+  const RigSample& s1 = samples_[br[1].a];
   const bool outside = t < samples_.front().t || t > samples_.back().t;
   const Cubic x = interp([](const RigSample& s) { return s.x_SF; });
   k.x_SF = x.f;

@@ -6,8 +6,8 @@
 // the water does not push back (no blade slip, as in the paper).
 //
 // Between samples every signal, the force included, is a uniform cubic
-// B-spline over the four samples around the time (C2 for uniformly sampled
-// rigs): its derivatives give rates and accelerations, the right-hand side
+// B-spline on the rig's sample grid (control values: the samples, linearly
+// interpolated where the stream is jittered or has gaps), so it is C2: its derivatives give rates and accelerations, the right-hand side
 // stays continuous so the adaptive step control converges, and the convex
 // weights never overshoot (a force stays >= 0). The spline smooths a little:
 // a 5 Hz component sampled at 100 Hz keeps 98 % of its amplitude. Offline
@@ -75,6 +75,8 @@ class RecordedSeat final : public SeatSource {
   bool live_ = false;
   LiveSeatOptions live_opt_;
   mutable std::size_t cursor_ = 0;  // last interval used: O(1) lookups in time order
+  mutable double grid_h_ = 0.0, grid_from_ = 0.0;  // B-spline grid period and its anchor
+  double GridPeriod() const;
 };
 
 }  // namespace crewsim::physics
