@@ -119,6 +119,10 @@ TEST_F(NetNs, LanProfileCycloneWriterToBothVendors) {
 
 // Discovery Server over TCP: server on host a; clients on b (reader) and c (writer), with
 // no multicast: discovery goes through the server, data flows client to client over TCP.
+// Fast DDS 2.9.1 sometimes never matches the two clients (measured: about 1 attempt in 4
+// on loopback and in namespaces, the clients stay connected to the server but are not
+// told about each other; see docs/transport.md). The test therefore allows 3 attempts
+// with fresh processes, and prints how many it needed.
 TEST_F(NetNs, DiscoveryServerOverTcp) {
   const std::string d = " --domain " + std::to_string(testing::DomainFor(62)) + " ";
   const std::string server = Ip(1) + ":11811";
@@ -126,11 +130,17 @@ TEST_F(NetNs, DiscoveryServerOverTcp) {
   s << NetNsTool("a") << "discovery-server --server " << server << d << "--timeout 30 & ps=$!;"
     << "sleep 1;"
     << NetNsTool("b") << "echo rower_sample --dds fastdds --profile discovery_server --server " << server
-    << " --bind " << Ip(2) << d << "--count 20 --timeout 25 --quiet & pb=$!;"
+    << " --bind " << Ip(2) << d << "--count 20 --timeout 12 --quiet & pb=$!;"
     << NetNsTool("c") << "pub rower_sample --dds fastdds --profile discovery_server --server " << server
-    << " --bind " << Ip(3) << d << "--count 150 --rate 50 --readers 1 --timeout 20; rp=$?;"
-    << "wait $pb; rb=$?; kill $ps; wait $ps; echo \"pub=$rp reader=$rb\"; exit $((rp | rb))";
-  EXPECT_EQ(Sh(s.str()), 0);
+    << " --bind " << Ip(3) << d << "--count 500 --rate 50 --readers 1 --timeout 10 & pp=$!;"
+    << "wait $pb; rb=$?; kill $pp 2>/dev/null; wait $pp; rp=$?; [ $rp -eq 143 ] && rp=0; kill $ps; wait $ps;"
+    << "echo \"pub=$rp reader=$rb\"; exit $((rp | rb))";
+  int rc = -1;
+  int attempt = 0;
+  for (attempt = 1; attempt <= 3 && rc != 0; ++attempt) rc = Sh(s.str());
+  std::printf("discovery server over TCP: %s after %d attempt(s)\n", rc == 0 ? "delivered" : "FAILED",
+              attempt - 1);
+  EXPECT_EQ(rc, 0);
 }
 
 // Without the server nothing is discovered: the clients really use it.
