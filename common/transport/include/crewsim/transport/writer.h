@@ -62,7 +62,7 @@ class WriterBase {
 template <class T>
 class Writer : public WriterBase {
  public:
-  Writer(const std::string& topic) : WriterBase(msg::TopicTraits<T>::kId, topic) {}
+  explicit Writer(const std::string& topic) : WriterBase(msg::TopicTraits<T>::kId, topic) {}
   /// Writes a copy of `sample` with the header stamped; returns its sequence number.
   /// A non-zero sample.header.t_source_ns is kept (e.g. a rig's own acquisition time).
   uint64_t write(const T& sample) {
