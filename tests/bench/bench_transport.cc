@@ -38,7 +38,7 @@ constexpr int kWarmup = 200;
 struct Options {
   int latency_samples = 5000;
   double seconds = 3.0;
-  int domain = 210;
+  int domain = 220;  // 220..223: clear of the tests (2..199, Cyclone backend tests 200..215)
   std::string child_reader;  // vendor name when this process is the reader
 };
 
