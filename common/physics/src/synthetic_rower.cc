@@ -258,6 +258,24 @@ void SyntheticRower::StartDrive(double t, double phi) {
   ++strokes_;
 }
 
+double SyntheticRower::NextCatchTime(double t) const {
+  const double T_cycle = 60.0 / p_.rate_spm;
+  double next = 0.0;
+  switch (phase_) {
+    case Phase::kHold:
+      next = p_.start_delay_s;
+      break;
+    case Phase::kRecovery:
+      next = t_phase_ + T_rec_;
+      break;
+    case Phase::kDrive:
+      next = t_catch_ + T_cycle;
+      break;
+  }
+  while (next <= t) next += T_cycle;
+  return next;
+}
+
 void SyntheticRower::StartRecovery(double t, double phi, double v) {
   phase_ = Phase::kRecovery;
   t_phase_ = t;
@@ -265,7 +283,17 @@ void SyntheticRower::StartRecovery(double t, double phi, double v) {
   const double T_cycle = 60.0 / p_.rate_spm;
   const double T_drive = t - t_catch_;
   const double T_min = std::max(0.4, 0.3 * T_cycle);
-  T_rec_ = std::max(T_min, (T_cycle - T_drive) * (1.0 + p_.variability * normal_(rng_)));
+  const double jitter = p_.variability * normal_(rng_);
+  if (leader_ != nullptr) {
+    // Catch with the stroke seat, late by this seat's rhythm offset; timing
+    // jitter of 10 ms per 0.05 of variability.
+    const double offset = p_.start_delay_s - leader_->p_.start_delay_s;
+    double target = leader_->NextCatchTime(t) + offset + 0.2 * jitter;
+    while (target - t < T_min) target += 60.0 / leader_->p_.rate_spm;
+    T_rec_ = std::min(target - t, 2.0 * T_cycle);
+  } else {
+    T_rec_ = std::max(T_min, (T_cycle - T_drive) * (1.0 + jitter));
+  }
   const double catch_noise_deg = p_.variability > 0.0 ? 2.0 * (p_.variability / 0.05) * normal_(rng_) : 0.0;
   // The hands turn round at the finish and at the catch: the oar rests at
   // both ends of its recovery path (the sweep rate jumps there; the arms are

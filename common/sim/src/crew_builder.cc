@@ -61,6 +61,13 @@ CrewInputs BuildCrewInputs(const config::CrewConfig& crew, const config::Synthet
       in.seat_kind.push_back("synthetic");
     }
   }
+  // Synthetic rowers follow the stroke seat's rhythm (when it is synthetic).
+  auto* stroke = dynamic_cast<physics::SyntheticSeat*>(in.seats.back().get());
+  if (stroke != nullptr) {
+    for (auto& seat : in.seats) {
+      if (auto* syn = dynamic_cast<physics::SyntheticSeat*>(seat.get())) syn->mutable_rower().FollowStroke(&stroke->rower());
+    }
+  }
   return in;
 }
 

@@ -62,6 +62,7 @@ class SyntheticSeat final : public SeatSource {
   void OnEvent(double t, const double* y, double v) override { rower_.OnEvent(t, y[0], v, y[1]); }
   double KnownEventTime() const override { return rower_.KnownEventTime(); }
   const SyntheticRower& rower() const { return rower_; }
+  SyntheticRower& mutable_rower() { return rower_; }
 
  private:
   SyntheticRower rower_;

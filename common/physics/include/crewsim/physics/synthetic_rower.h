@@ -106,6 +106,12 @@ class SyntheticRower {
   const SyntheticRowerParams& params() const { return p_; }
   const SyntheticRowerRig& rig() const { return rig_; }
 
+  /// Crew rowing: time this rower's catches to the stroke seat's (`leader`),
+  /// late by its own start delay minus the leader's (its rhythm offset), with
+  /// the stroke-to-stroke variability as timing jitter. Without a leader the
+  /// rower keeps its own rate. The leader must outlive this rower.
+  void FollowStroke(const SyntheticRower* leader) { leader_ = leader == this ? nullptr : leader; }
+
   /// Normalised force shape g(s) and dg/ds (g_max = 1).
   static void ForceShape(double s, double* g, double* dg);
 
@@ -129,6 +135,9 @@ class SyntheticRower {
   double t_catch_ = 0.0, t_finish_ = 0.0, work_at_catch_ = 0.0;
   int strokes_ = 0;
   double last_power_W_ = 0.0, last_ratio_ = 0.0;
+  const SyntheticRower* leader_ = nullptr;
+  /// The leader's next catch time as seen at time t.
+  double NextCatchTime(double t) const;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
