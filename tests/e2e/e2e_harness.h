@@ -110,6 +110,9 @@ inline SessionRun RunSession(const std::string& tag, const std::string& yaml, in
   lo.app.session_path = path.string();
   lo.app.vendor = vendor;
   lo.app.domain = domain;
+  // 100 ms jitter buffer: ctest -j2 on a shared 2-core host starves a process
+  // for more than the product's 30 ms now and then (late_dropped samples).
+  lo.app.jitter_delay_s = 0.1;
   lo.exe = CREWSIM_EXE;
   auto specs = apps::BuildLaunchSpecs(run.session, lo);
   if (edit) edit(specs);

@@ -61,9 +61,9 @@ void CheckRun(const SessionRun& run, const std::string& tag) {
   EXPECT_GT(run.samples_status.samples, 2000u);
   EXPECT_EQ(run.samples_status.lost, 0u);
   EXPECT_EQ(run.loads_status.lost, 0u);
-  // A sample later than the 30 ms jitter buffer is dropped by the integrator (and
-  // then missing from its input but not from the offline run's): rare on an idle
-  // host (0 in most runs), a few under ctest -j2 load; bounded at 0.5 %.
+  // A sample later than the jitter buffer is dropped by the integrator (and then
+  // missing from its input but not from the offline run's): 0 in most runs with
+  // the harness's 100 ms buffer; bounded at 0.5 %.
   EXPECT_LE(run.Counter("integrator/duo", "late_dropped"), run.Counter("integrator/duo", "accepted") / 200);
   EXPECT_EQ(run.Counter("integrator/duo", "rejected_invalid"), 0);
   EXPECT_GT(run.Counter("integrator/duo", "accepted"), 2000);

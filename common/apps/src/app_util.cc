@@ -12,6 +12,7 @@ namespace crewsim::apps {
 void AppOptions::validate() const {
   CREWSIM_THROW_UNLESS(!session_path.empty(), "AppOptions.session_path: required (--session FILE)");
   util::RequireInRange("AppOptions", "speed", speed, 0.1, 20.0);
+  if (jitter_delay_s >= 0.0) util::RequireInRange("AppOptions", "jitter_delay_s", jitter_delay_s, 0.005, 0.5);
   CREWSIM_THROW_UNLESS(domain >= -1 && domain <= 230, "AppOptions.domain: ", domain, " is outside [0, 230]");
 }
 

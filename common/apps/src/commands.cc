@@ -160,9 +160,10 @@ int RunIntegratorCommand(int argc, char** argv) {
   static const std::string usage =
       std::string("usage: crewsim integrator --session FILE --crew ID [options]\n"
                   "  integrates one crew boat from its stations' samples\n") +
-      kCommonHelp;
-  return Guard("integrator", usage.c_str(), argc, argv, With({"crew"}), [&](const Parsed& p) {
+      kCommonHelp + "  --jitter-delay S  jitter buffer, s (default 0.03)\n";
+  return Guard("integrator", usage.c_str(), argc, argv, With({"crew", "jitter-delay"}), [&](const Parsed& p) {
     AppOptions o = Common(p);
+    o.jitter_delay_s = Number(p, "jitter-delay", -1.0);
     if (Str(p, "crew").empty()) throw Usage("--crew ID is required");
     IntegratorApp app(o, Str(p, "crew"));
     return RunApp(app);
@@ -194,11 +195,13 @@ int RunRaceCommand(int argc, char** argv) {
 int RunLaunchCommand(int argc, char** argv) {
   static const std::string usage =
       std::string("usage: crewsim launch FILE [--dds fastdds|cyclonedds] [--domain N] [--speed X]\n"
+                  "                      [--jitter-delay S]\n"
                   "  starts every process of a session here, shows their status, stops them all\n"
                   "  on Ctrl-C or when the race ends\n");
-  return Guard("launch", usage.c_str(), argc, argv, kCommonFlags, [&](const Parsed& p) {
+  return Guard("launch", usage.c_str(), argc, argv, With({"jitter-delay"}), [&](const Parsed& p) {
     LaunchOptions lo;
     lo.app = Common(p);
+    lo.app.jitter_delay_s = Number(p, "jitter-delay", -1.0);
     lo.app.validate();
     const race::SessionFile s = race::LoadSessionFile(lo.app.session_path);
     lo.app.session_path = s.path;

@@ -41,6 +41,7 @@ int IntegratorApp::Run() {
   io.crew = crew_;
   io.output_rate_hz = s.rates.boat_state_hz;
   io.distance_m = rp->distance_m;
+  if (o_.jitter_delay_s >= 0.0) io.jitter_delay_s = o_.jitter_delay_s;
   session::IntegratorSinks sinks;
   sinks.boat_state = [&](const session::BoatStateOut& b) { state_w->write(ToMsg(b, boat)); };
   sinks.seat_loads = [&](const session::SeatLoadsOut& l) { loads_w->write(ToMsg(l, boat)); };

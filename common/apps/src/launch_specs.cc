@@ -28,6 +28,11 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
   for (const auto& c : s.crews) {
     auto argv = common("integrator");
     argv.insert(argv.end(), {"--crew", c.id});
+    if (o.app.jitter_delay_s >= 0.0) {
+      char jd[32];
+      std::snprintf(jd, sizeof jd, "%.17g", o.app.jitter_delay_s);
+      argv.insert(argv.end(), {"--jitter-delay", jd});
+    }
     specs.push_back({"integrator/" + c.id, argv, false});
     for (std::size_t i = 0; i < c.seats.size(); ++i) {
       auto a = common("station");

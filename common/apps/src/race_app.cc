@@ -133,8 +133,11 @@ int RaceApp::Run() {
   for (const auto& st : registry.States(now)) PrintResults(st);
   std::printf("counters: race unknown_reports=%llu\n", static_cast<unsigned long long>(unknown_reports));
   std::fflush(stdout);
-  writer->wait_for_readers(1, std::chrono::milliseconds(10));
-  SleepUntilNs(transport::NowNs() + 500'000'000);  // let the final (durable) state reach the readers
+  // Let the final (durable) state reach every reader: publish it again after
+  // a pause (keep_last 1: a reader that missed the first gets the second).
+  SleepUntilNs(transport::NowNs() + 500'000'000);
+  publish(now);
+  SleepUntilNs(transport::NowNs() + 500'000'000);
   return 0;
 }
 

@@ -37,6 +37,10 @@ struct AppOptions {
   std::optional<transport::Vendor> vendor;  ///< --dds: overrides the file's dds.vendor
   int domain = -1;                          ///< --domain: overrides dds.domain (-1: the file's)
   double speed = 1.0;                       ///< --speed: session seconds per wall second, [0.1, 20]
+  /// --jitter-delay (integrators): s of the jitter buffer (IntegratorOptions::jitter_delay_s,
+  /// [0.005, 0.5]); < 0 keeps its default (30 ms). A loaded host that starves a station for
+  /// longer than this shows it as late_dropped samples.
+  double jitter_delay_s = -1.0;
   void validate() const;
 };
 

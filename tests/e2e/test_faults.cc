@@ -1,0 +1,95 @@
+// End-to-end faults over real DDS (Fast DDS; the in-process versions are in
+// tests/session/test_integrator_faults.cc): a duplicate station for a seat, a
+// station sending garbage (NaN, out of range, time going backwards), a seat
+// going silent and returning, a late-joining seat. The boat keeps going and
+// finishes; the integrator's counters and log say what happened.
+#include "e2e_harness.h"
+
+namespace crewsim::e2e {
+namespace {
+
+std::string SessionYaml(int domain) {
+  return "session: e2e-faults\n"
+         "dds: {vendor: fastdds, domain: " + std::to_string(domain) + ", network: loopback}\n"
+         "rates: {seat_sample_hz: 100, boat_state_hz: 100, race_state_hz: 10}\n"
+         "crews:\n"
+         "  - id: duo\n"
+         "    boat: 2x\n"
+         "    seats:\n"
+         "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
+         "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
+         "opponents:\n"
+         "  - {id: slow, kind: pace, split_500m_s: 200}\n"
+         "races:\n"
+         "  - {id: heat, distance_m: 60, countdown_s: 3, lanes: [duo, slow], dnf_timeout_s: 5, max_duration_s: 60}\n";
+}
+
+void AddFlags(std::vector<race::ProcessSpec>& specs, const std::string& name, std::vector<std::string> flags) {
+  for (auto& s : specs) {
+    if (s.name == name) s.argv.insert(s.argv.end(), flags.begin(), flags.end());
+  }
+}
+
+void ExpectFinished(const SessionRun& run) {
+  EXPECT_FALSE(run.timed_out);
+  EXPECT_EQ(run.exit_code, 0);
+  const auto order = FinishOrder(run);
+  ASSERT_EQ(order.size(), 2u);
+  EXPECT_EQ(order[0], "duo");  // the boat kept going
+  EXPECT_EQ(run.samples_status.lost, 0u);
+}
+
+bool Logged(const SessionRun& run, const std::string& text) { return !run.Lines("integrator/duo", text).empty(); }
+
+TEST(E2eFaults, DuplicateSeatAndGarbage) {
+  const SessionRun run = RunSession("dup", SessionYaml(161), 161, transport::Vendor::kFastDds,
+                                    [](std::vector<race::ProcessSpec>& specs) {
+                                      // A second station claiming seat 1 (started with the others).
+                                      for (const auto& s : std::vector<race::ProcessSpec>(specs)) {
+                                        if (s.name == "station/duo/1") specs.push_back({"station/duo/1-dup", s.argv, false});
+                                      }
+                                      AddFlags(specs, "station/duo/2", {"--garbage-at", "3"});
+                                    });
+  ExpectFinished(run);
+  EXPECT_GT(run.Counter("integrator/duo", "rejected_duplicate_station"), 100);
+  EXPECT_TRUE(Logged(run, "the seat belongs to station"));
+  EXPECT_EQ(run.Counter("integrator/duo", "invalid_non_finite"), 1);
+  EXPECT_EQ(run.Counter("integrator/duo", "invalid_range"), 1);
+  EXPECT_EQ(run.Counter("integrator/duo", "invalid_time"), 1);
+  EXPECT_TRUE(Logged(run, "non_finite"));
+  EXPECT_TRUE(Logged(run, "out_of_range"));
+  EXPECT_TRUE(Logged(run, "time_not_increasing"));
+  EXPECT_EQ(run.Counter("integrator/duo", "seat_absences"), 0);
+  ExpectLoadsForEverySeat(run, "duo");
+  RemoveDir(run);
+}
+
+TEST(E2eFaults, SilentSeatReturnsAndLateJoiner) {
+  const SessionRun run = RunSession("silent", SessionYaml(162), 162, transport::Vendor::kFastDds,
+                                    [](std::vector<race::ProcessSpec>& specs) {
+                                      AddFlags(specs, "station/duo/1", {"--silent-at", "0", "--silent-for", "2"});
+                                      AddFlags(specs, "station/duo/2", {"--silent-at", "5", "--silent-for", "1.5"});
+                                    });
+  ExpectFinished(run);
+  EXPECT_TRUE(Logged(run, "seat 1 joined"));         // late joiner: first heard at t = 2 s
+  EXPECT_TRUE(Logged(run, "seat 2 silent since"));   // seat 2 went silent at 5 s ...
+  EXPECT_TRUE(Logged(run, "seat 2 is back"));        // ... and came back at 6.5 s
+  EXPECT_EQ(run.Counter("integrator/duo", "seat_absences"), 1);
+  EXPECT_EQ(run.Counter("integrator/duo", "seat_returns"), 1);
+  EXPECT_EQ(run.Counter("integrator/duo", "seats_present"), 2);
+  // The boat states on DDS show it: seat 1 absent before 2 s, seat 2 absent within (5.25, 6.5) s.
+  bool s1_absent_early = false, s2_absent = false, s2_back = false;
+  for (const auto& b : run.states) {
+    if (b.boat_id != 1 || b.seat_count != 2) continue;
+    if (b.t > 0.5 && b.t < 1.9 && !b.seat_present[0]) s1_absent_early = true;
+    if (b.t > 5.4 && b.t < 6.4 && !b.seat_present[1]) s2_absent = true;
+    if (b.t > 7.0 && b.seat_present[1] && b.seat_present[0]) s2_back = true;
+  }
+  EXPECT_TRUE(s1_absent_early);
+  EXPECT_TRUE(s2_absent);
+  EXPECT_TRUE(s2_back);
+  RemoveDir(run);
+}
+
+}  // namespace
+}  // namespace crewsim::e2e
