@@ -177,7 +177,8 @@ TEST(RowerModel, NewtonAndMomentBalanceForTheWholeRower) {
       ext_M += Cross2(k.p_HG_H - X, k.m * g_H);
     }
     EXPECT_TRUE(test::MatricesNear(ext, sum_ma, 5e-12)) << "trial " << trial;
-    EXPECT_NEAR(ext_M, sum_H, 1e-11) << "trial " << trial;
+    // Closed-form chain solve: measured residual up to 2.3e-11 N m (moments ~500 N m).
+    EXPECT_NEAR(ext_M, sum_H, 3e-10) << "trial " << trial;
     worst_f = std::max(worst_f, (ext - sum_ma).cwiseAbs().maxCoeff());
     worst_m = std::max(worst_m, std::abs(ext_M - sum_H));
     // Per-body checks of (28): trunk forces, calf moment about the knee.
@@ -192,7 +193,7 @@ TEST(RowerModel, NewtonAndMomentBalanceForTheWholeRower) {
     const double lhs =
         Cross2(ca.p_HG_H - K, ca.m * a_ca) + ca.I * (s.hull.psi_ddot + ca.gamma_r_ddot);
     const double rhs = L.M_k + Cross2(kF - K, L.P_H) + Cross2(ca.p_HG_H - K, ca.m * g_H);
-    EXPECT_NEAR(lhs, rhs, 1e-11);
+    EXPECT_NEAR(lhs, rhs, 3e-10);
   }
   std::printf("worst Newton residual %.3g N, moment residual %.3g N m\n", worst_f, worst_m);
 }

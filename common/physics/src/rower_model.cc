@@ -214,12 +214,53 @@ RowerLoads SolveRowerInverseDynamics(const RowerSegments& seg, const RowerBodies
   A(11, kM54) -= 1.0;
   AddForce(&A, 9, kP, 1.0, p_HF_H, G5);
 
-  const Eigen::FullPivLU<Matrix12> lu(A);
-  CREWSIM_THROW_UNLESS(lu.rank() == 12, "SolveRowerInverseDynamics: singular system (rank ",
-                       lu.rank(), "): the seat S = (", S.x(), ", ", S.y(),
-                       ") m must not be above the stretcher F = (", p_HF_H.x(), ", ", p_HF_H.y(),
-                       ") m");
-  const Vector12 z = lu.solve(rhs);
+  // The system is a chain (arms -> trunk -> pelvis -> thigh -> calf -> F)
+  // and is solved in closed form, body by body, instead of by a 12x12 LU
+  // (this runs per output sample for every seat). Every body's CoG-moment
+  // row reads sum (point - G) x force + moments = rhs.
+  Vector12 z = Vector12::Zero();
+  // Trunk: F_3^2 from its Newton rows, M_3^2 from its moment row.
+  const Vector2 F32(rhs(0), rhs(1));
+  const double M32 = rhs(2) - Cross2(S - G2, F32);
+  // Pelvis, thigh and calf: their forces are affine in Q_y; the moments
+  // M_4^3 and M_5^4 follow from the pelvis and thigh moment rows; the calf's
+  // moment row (free ankle) fixes Q_y. Evaluate the chain at Q_y = 0 and 1.
+  struct Chain {
+    Vector2 F43, F54, P;
+    double M43, M54, calf_residual;
+  };
+  auto chain = [&](double Qy) {
+    Chain c;
+    c.F43 = Vector2(rhs(3) + F32.x(), rhs(4) + F32.y() - Qy);
+    c.M43 = rhs(5) + Cross2(S - G3, F32) + M32 - Qy * (S - G3).x() - Cross2(S - G3, c.F43);
+    c.F54 = Vector2(rhs(6), rhs(7)) + c.F43;
+    c.M54 = rhs(8) + Cross2(S - G4, c.F43) + c.M43 - Cross2(K - G4, c.F54);
+    c.P = Vector2(rhs(9), rhs(10)) + c.F54;
+    c.calf_residual = -Cross2(K - G5, c.F54) - c.M54 + Cross2(p_HF_H - G5, c.P) - rhs(11);
+    return c;
+  };
+  const Chain c0 = chain(0.0), c1 = chain(1.0);
+  const double slope = c1.calf_residual - c0.calf_residual;
+  const double scale = 1.0 + (p_HF_H - S).norm();
+  CREWSIM_THROW_UNLESS(std::abs(slope) > 1e-9 * scale,
+                       "SolveRowerInverseDynamics: singular system: the seat S = (", S.x(), ", ", S.y(),
+                       ") m must not be above the stretcher F = (", p_HF_H.x(), ", ", p_HF_H.y(), ") m");
+  const double Qy = -c0.calf_residual / slope;
+  const Chain c = chain(Qy);
+  z.segment<2>(kF32) = F32;
+  z(kM32) = M32;
+  z(kQy) = Qy;
+  z.segment<2>(kF43) = c.F43;
+  z(kM43) = c.M43;
+  z.segment<2>(kF54) = c.F54;
+  z(kM54) = c.M54;
+  z.segment<2>(kP) = c.P;
+#ifndef NDEBUG
+  // The assembled system (28) holds at the chain's solution.
+  const double residual = (A * z - rhs).norm();
+  CREWSIM_THROW_UNLESS(residual <= 1e-8 * (1.0 + rhs.norm()), "SolveRowerInverseDynamics: chain residual ",
+                       residual);
+#endif
 
   RowerLoads out;
   out.F_hip_trunk_H = z.segment<2>(kF32);

@@ -45,14 +45,16 @@ RaceSummary RunSimulate(const SimulateRequest& req, const ProgressFn& progress) 
   std::unique_ptr<CsvWriter> writer;
   if (csv) writer = std::make_unique<CsvWriter>(req.csv_path, n_seats);
   const double expected_s = req.duration_s > 0 ? req.duration_s : req.distance_m / 3.5;
-  SummaryCollector collector(n_seats, rate, expected_s);
+  // The analysis runs at analysis_rate_hz: every stride-th output sample.
+  const long stride = std::max(1L, std::lround(rate / req.analysis_rate_hz));
+  SummaryCollector collector(n_seats, rate / static_cast<double>(stride), expected_s);
   long k = 0;
   const auto stats = sim.Run([&](const physics::BoatSample& s) {
     // The finish sample lies off the uniform grid: CSV only.
     const bool on_grid = std::abs(s.t - static_cast<double>(k) / rate) < 1e-7;
     if (writer) writer->Write(s);
     if (on_grid) {
-      collector.Add(s);
+      if (k % stride == 0) collector.Add(s);
       ++k;
       if (progress && k % 1000 == 0) progress(s.t, s.distance, s.speed);
     }
