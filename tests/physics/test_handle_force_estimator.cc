@@ -10,17 +10,8 @@
 #include "crewsim/physics/handle_force_estimator.h"
 #include "crewsim/util/check.h"
 
-// Count heap allocations so the test can prove Update() makes none.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.h"
+
 
 namespace crewsim::physics {
 namespace {
@@ -155,10 +146,10 @@ TEST(HandForceEstimator, RejectsAndCountsBadInput) {
 TEST(HandForceEstimator, UpdateDoesNotAllocate) {
   PddParams p;
   HandForceEstimator est(p, {});
-  const long before = g_allocations.load();
+  const long before = crewsim::test::Allocations();
   for (int k = 0; k < 5000; ++k) est.Update(1e-3 * k, 100.0 + std::sin(1e-2 * k));
   est.Update(NAN, 1.0);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(crewsim::test::Allocations() - before, 0);
 }
 
 TEST(HandForceEstimator, ConfigBoundsThrow) {

@@ -10,17 +10,8 @@
 #include "crewsim/physics/crew_boat_simulator.h"
 #include "crewsim/sim/crew_builder.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
+#include "allocation_counter.h"
 
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace crewsim::physics {
 namespace {
@@ -37,9 +28,9 @@ TEST(NoAllocation, StepsAndSamplesAllocateNothing) {
     long samples = 0;
     auto count = [&](const BoatSample&) { ++samples; };
     sim.AdvanceTo(5.0, count);  // warm-up: first strokes, buffers sized
-    const long before = g_allocations.load();
+    const long before = crewsim::test::Allocations();
     sim.AdvanceTo(60.0, count);
-    const long during = g_allocations.load() - before;
+    const long during = crewsim::test::Allocations() - before;
     EXPECT_EQ(during, 0) << BoatClassName(boat) << ": " << during << " allocations in "
                          << sim.stats().steps << " steps and " << samples << " samples";
     EXPECT_GT(sim.stats().steps, 500);

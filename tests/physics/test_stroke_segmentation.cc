@@ -12,22 +12,8 @@
 #include "crewsim/physics/stroke_segmentation.h"
 #include "crewsim/util/check.h"
 
-// GCC 12 flags the malloc/free pair below as mismatched once it inlines the
-// replaced operators into std::allocator; the pair is the standard way to
-// replace them, so the warning is a false positive in this file.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#include "allocation_counter.h"
 
-// Counts heap allocations, to check that StreamingStrokeDetector::Push never allocates.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace crewsim::physics {
 namespace {
@@ -211,14 +197,14 @@ TEST(StrokeSegmentation, StreamingPushNeverAllocatesAndARaceIsFast) {
   const auto phi = Sample(s, rate, 400.0, 0.002);
   StreamingStrokeDetector det({}, rate);
   std::size_t n = 0;
-  const long before = g_allocations.load();
+  const long before = crewsim::test::Allocations();
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < phi.size(); ++k) {
     n += det.Push(static_cast<double>(k) / rate, phi[k]).has_value();
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(crewsim::test::Allocations() - before, 0);
   std::printf("%zu samples, %zu strokes in %.3f s\n", phi.size(), n, seconds);
   EXPECT_EQ(n, 239u);  // 240 catches; the last stroke waits for its next finish
   EXPECT_LT(seconds, 5.0);  // measured ~0.1 s; generous for a shared machine
