@@ -32,22 +32,16 @@ double Number(const YAML::Node& node, const std::string& key, const std::string&
 }
 
 void ReadOverrides(const YAML::Node& node, const std::string& where, SyntheticOverrides* o) {
-  auto opt = [&](const char* key, std::optional<double>* field) {
-    if (node[key]) *field = Number(node, key, where);
-  };
-  opt("rate_spm", &o->rate_spm);
-  opt("power_W", &o->power_W);
-  opt("peak_force_N", &o->peak_force_N);
-  opt("drive_ratio", &o->drive_ratio);
-  opt("catch_angle_deg", &o->catch_angle_deg);
-  opt("finish_angle_deg", &o->finish_angle_deg);
-  opt("variability", &o->variability);
-  opt("start_delay_s", &o->start_delay_s);
+  for (const auto& f : SyntheticOverrideFields()) {
+    if (node[f.key]) o->*f.member = Number(node, f.key, where);
+  }
 }
 
-const std::set<std::string> kOverrideKeys = {"rate_spm",        "power_W",          "peak_force_N",
-                                             "drive_ratio",     "catch_angle_deg",  "finish_angle_deg",
-                                             "variability",     "start_delay_s"};
+const std::set<std::string> kOverrideKeys = [] {
+  std::set<std::string> keys;
+  for (const auto& f : SyntheticOverrideFields()) keys.insert(f.key);
+  return keys;
+}();
 
 std::set<std::string> With(std::set<std::string> a, const std::set<std::string>& b) {
   a.insert(b.begin(), b.end());
@@ -55,6 +49,20 @@ std::set<std::string> With(std::set<std::string> a, const std::set<std::string>&
 }
 
 }  // namespace
+
+const std::array<OverrideField, 8>& SyntheticOverrideFields() {
+  static const std::array<OverrideField, 8> kFields{{
+      {"rate_spm", &SyntheticOverrides::rate_spm},
+      {"power_W", &SyntheticOverrides::power_W},
+      {"peak_force_N", &SyntheticOverrides::peak_force_N},
+      {"drive_ratio", &SyntheticOverrides::drive_ratio},
+      {"catch_angle_deg", &SyntheticOverrides::catch_angle_deg},
+      {"finish_angle_deg", &SyntheticOverrides::finish_angle_deg},
+      {"variability", &SyntheticOverrides::variability},
+      {"start_delay_s", &SyntheticOverrides::start_delay_s},
+  }};
+  return kFields;
+}
 
 void SyntheticOverrides::ApplyTo(physics::SyntheticRowerParams* p) const {
   if (rate_spm) p->rate_spm = *rate_spm;
@@ -69,17 +77,9 @@ void SyntheticOverrides::ApplyTo(physics::SyntheticRowerParams* p) const {
 
 SyntheticOverrides SyntheticOverrides::Over(const SyntheticOverrides& base) const {
   SyntheticOverrides r = base;
-  auto take = [](const std::optional<double>& mine, std::optional<double>* out) {
-    if (mine) *out = mine;
-  };
-  take(rate_spm, &r.rate_spm);
-  take(power_W, &r.power_W);
-  take(peak_force_N, &r.peak_force_N);
-  take(drive_ratio, &r.drive_ratio);
-  take(catch_angle_deg, &r.catch_angle_deg);
-  take(finish_angle_deg, &r.finish_angle_deg);
-  take(variability, &r.variability);
-  take(start_delay_s, &r.start_delay_s);
+  for (const auto& f : SyntheticOverrideFields()) {
+    if (this->*f.member) r.*f.member = this->*f.member;
+  }
   return r;
 }
 

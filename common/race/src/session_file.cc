@@ -17,9 +17,11 @@ namespace {
 using util::StrCat;
 namespace fs = std::filesystem;
 
-const std::set<std::string> kOverrideKeys = {"rate_spm",        "power_W",         "peak_force_N",
-                                             "drive_ratio",     "catch_angle_deg", "finish_angle_deg",
-                                             "variability",     "start_delay_s"};
+const std::set<std::string> kOverrideKeys = [] {
+  std::set<std::string> keys;
+  for (const auto& f : config::SyntheticOverrideFields()) keys.insert(f.key);
+  return keys;
+}();
 
 std::set<std::string> With(std::set<std::string> a, const std::set<std::string>& b) {
   a.insert(b.begin(), b.end());
@@ -74,17 +76,9 @@ struct Ctx {
 };
 
 void ReadOverrides(const Ctx& c, const YAML::Node& n, const std::string& where, config::SyntheticOverrides* o) {
-  auto opt = [&](const char* key, std::optional<double>* field) {
-    if (n[key]) *field = c.Num(n, key, where);
-  };
-  opt("rate_spm", &o->rate_spm);
-  opt("power_W", &o->power_W);
-  opt("peak_force_N", &o->peak_force_N);
-  opt("drive_ratio", &o->drive_ratio);
-  opt("catch_angle_deg", &o->catch_angle_deg);
-  opt("finish_angle_deg", &o->finish_angle_deg);
-  opt("variability", &o->variability);
-  opt("start_delay_s", &o->start_delay_s);
+  for (const auto& f : config::SyntheticOverrideFields()) {
+    if (n[f.key]) o->*f.member = c.Num(n, f.key, where);
+  }
 }
 
 // A crew: `crew_file` (a crew file of `crewsim simulate`) or inline `boat`,

@@ -23,6 +23,7 @@
 // Unknown keys are errors (a typo must not silently fall back to a default).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,14 @@ struct SyntheticOverrides {
   /// Fields set here win over those of `base`.
   SyntheticOverrides Over(const SyntheticOverrides& base) const;
 };
+
+/// The crew-file keys of SyntheticOverrides and the members they set (one
+/// table for every reader of these keys: crew files, session files).
+struct OverrideField {
+  const char* key;
+  std::optional<double> SyntheticOverrides::*member;
+};
+const std::array<OverrideField, 8>& SyntheticOverrideFields();
 
 struct SeatConfig {
   std::string name;
