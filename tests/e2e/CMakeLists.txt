@@ -12,3 +12,7 @@ foreach(src ${e2e_sources})
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES ENVIRONMENT "CREWSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 180)
 endforeach()
+if(TARGET e2e_test_netns AND TARGET crewsim-dds-tools)
+  target_compile_definitions(e2e_test_netns PRIVATE CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")
+  add_dependencies(e2e_test_netns crewsim-dds-tools)
+endif()

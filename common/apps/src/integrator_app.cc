@@ -40,7 +40,12 @@ int IntegratorApp::Run() {
   session::IntegratorOptions io;
   io.crew = crew_;
   io.output_rate_hz = s.rates.boat_state_hz;
-  io.distance_m = rp->distance_m;
+  // Row on past the line: the race service finds the crossing between the two
+  // reports that straddle it (race_control.h); a boat stopped exactly at the
+  // line (the finish event lands within the root tolerance, maybe a hair short
+  // of it) would never be seen to cross.
+  constexpr double kRunOutM = 10.0;
+  io.distance_m = rp->distance_m + kRunOutM;
   if (o_.jitter_delay_s >= 0.0) io.jitter_delay_s = o_.jitter_delay_s;
   session::IntegratorSinks sinks;
   sinks.boat_state = [&](const session::BoatStateOut& b) { state_w->write(ToMsg(b, boat)); };
@@ -77,7 +82,8 @@ int IntegratorApp::Run() {
       running = core.Tick(clock.Now());
       if (!running && !reported) {
         reported = true;
-        LogLine(role, "finished at t = " + std::to_string(core.last_state().t) + " s");
+        LogLine(role, "run-out done (" + std::to_string(kRunOutM) + " m past the line) at t = " +
+                          std::to_string(core.last_state().t) + " s");
       }
     }
     SleepUntilNs(transport::NowNs() + (running ? tick_ns : 20'000'000), this);

@@ -40,8 +40,9 @@ void PrintResults(const race::RaceStateOut& r) {
       std::printf("%-6d %-5d %-16s %-11s +%.3f s%s\n", l->place, l->lane, l->boat_id.c_str(),
                   FormatTime(l->finish_time_s).c_str(), l->margin_s, l->false_start ? "  (false start)" : "");
     } else {
-      std::printf("%-6s %-5d %-16s %-11s %s\n", "-", l->lane, l->boat_id.c_str(), l->dnf ? "DNF" : "-",
-                  l->false_start ? "(false start)" : "");
+      std::printf("%-6s %-5d %-16s %-11s %s(at %.2f m, last report t = %.2f s, %ld stale reports)\n", "-", l->lane,
+                  l->boat_id.c_str(), l->dnf ? "DNF" : "-", l->false_start ? "(false start) " : "", l->distance,
+                  l->t_last - r.t_start, l->ignored_reports);
     }
   }
   std::fflush(stdout);
@@ -91,12 +92,14 @@ int RaceApp::Run() {
   const std::int64_t period = static_cast<std::int64_t>(1e9 / (s.rates.race_state_hz * o_.speed));
   std::int64_t next_pub = transport::NowNs();
   std::uint64_t unknown_reports = 0;
+  std::map<std::uint32_t, std::uint64_t> reports;  // per DDS boat number
   while (!stopping()) {
     {
       std::lock_guard<std::mutex> lock(mu);
       batch.swap(inbox);
     }
     for (const auto& r : batch) {
+      ++reports[r.boat];
       const std::string id = BoatIdOf(s, r.boat);
       const race::RaceParams* rp = id.empty() ? nullptr : s.RaceOf(id);
       if (rp == nullptr) {
@@ -131,7 +134,11 @@ int RaceApp::Run() {
   const double now = now_s();
   publish(now);
   for (const auto& st : registry.States(now)) PrintResults(st);
-  std::printf("counters: race unknown_reports=%llu\n", static_cast<unsigned long long>(unknown_reports));
+  std::printf("counters: race unknown_reports=%llu", static_cast<unsigned long long>(unknown_reports));
+  for (const auto& [boat, n] : reports) {
+    std::printf(" reports_%s=%llu", BoatIdOf(s, boat).c_str(), static_cast<unsigned long long>(n));
+  }
+  std::printf("\n");
   std::fflush(stdout);
   // Let the final (durable) state reach every reader: publish it again after
   // a pause (keep_last 1: a reader that missed the first gets the second).
