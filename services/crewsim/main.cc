@@ -1,17 +1,19 @@
 // crewsim: rowers on separate rigs row one simulated crew boat together.
-// This main only dispatches to the subcommands.
+// This main only dispatches to the subcommands. The offline commands
+// (simulate, rig-setup) run here; the DDS commands live in the companion
+// binary crewsim-session beside this one, which this main execs, so the
+// offline path does not load the DDS libraries (about 20 ms of start-up).
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "cli_args.h"
 #include "commands.h"
-#ifdef CREWSIM_HAVE_TRANSPORT
-#include "crewsim/transport/cli_commands.h"
-#endif
-#ifdef CREWSIM_HAVE_APPS
-#include "crewsim/apps/commands.h"
-#endif
 
 namespace {
 
@@ -49,16 +51,21 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   if (cmd == "simulate") return crewsim::cli::RunSimulateCommand(argc - 1, argv + 1);
   if (cmd == "rig-setup") return crewsim::cli::RunRigSetupCommand(argc - 1, argv + 1);
-#ifdef CREWSIM_HAVE_TRANSPORT
-  if (cmd == "topics") return crewsim::transport::RunTopicsCommand(argc - 1, argv + 1);
-  if (cmd == "echo") return crewsim::transport::RunEchoCommand(argc - 1, argv + 1);
-#endif
-#ifdef CREWSIM_HAVE_APPS
-  if (cmd == "launch") return crewsim::apps::RunLaunchCommand(argc - 1, argv + 1);
-  if (cmd == "station") return crewsim::apps::RunStationCommand(argc - 1, argv + 1);
-  if (cmd == "integrator") return crewsim::apps::RunIntegratorCommand(argc - 1, argv + 1);
-  if (cmd == "opponents") return crewsim::apps::RunOpponentsCommand(argc - 1, argv + 1);
-  if (cmd == "race") return crewsim::apps::RunRaceCommand(argc - 1, argv + 1);
+#if defined(CREWSIM_HAVE_TRANSPORT) || defined(CREWSIM_HAVE_APPS)
+  for (const char* dds_cmd : {"topics", "echo", "launch", "station", "integrator", "opponents", "race"}) {
+    if (cmd != dds_cmd) continue;
+    // Exec crewsim-session from this binary's folder with the same arguments.
+    char self[PATH_MAX];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+    std::string path = n > 0 ? std::string(self, static_cast<std::size_t>(n)) : std::string(argv[0]);
+    path = path.substr(0, path.find_last_of('/') + 1) + "crewsim-session";
+    std::vector<char*> args(argv, argv + argc);
+    args[0] = const_cast<char*>(path.c_str());
+    args.push_back(nullptr);
+    execv(path.c_str(), args.data());
+    std::fprintf(stderr, "crewsim: cannot run %s: %s\n", path.c_str(), std::strerror(errno));
+    return crewsim::cli::kExitFailure;
+  }
 #endif
   std::fprintf(stderr, "crewsim: unknown command '%s'\n%s", cmd.c_str(), kUsage);
   return crewsim::cli::kExitUsage;

@@ -76,7 +76,28 @@ CliOptions ParseCliOptions(int argc, char** argv, std::vector<std::string>* posi
   return o;
 }
 
+constexpr const char* kCommonOptions =
+    "  --dds fastdds|cyclonedds   vendor (default: $CREWSIM_DDS, else fastdds)\n"
+    "  --domain N                 DDS domain id of the session (default 0)\n"
+    "  --profile NAME             network profile: loopback (default), lan, discovery_server\n"
+    "  --partition NAME           DDS partition\n"
+    "  --server HOST:PORT         discovery server (discovery_server profile)\n";
+
+bool WantsHelp(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return true;
+  }
+  return false;
+}
+
 int RunTopicsCommand(int argc, char** argv) {
+  if (WantsHelp(argc, argv)) {
+    std::printf("usage: crewsim topics [options]\n\nLists every crewsim topic of a live session with its "
+                "writers, samples and rate.\n\noptions:\n%s  --wait S                   listen for S "
+                "seconds (default 2)\n",
+                kCommonOptions);
+    return 0;
+  }
   CliOptions o;
   try {
     o = ParseCliOptions(argc, argv, nullptr);
@@ -111,6 +132,14 @@ int RunTopicsCommand(int argc, char** argv) {
 }
 
 int RunEchoCommand(int argc, char** argv) {
+  if (WantsHelp(argc, argv)) {
+    std::printf("usage: crewsim echo TOPIC [options]\n\nPrints live samples of a topic (like ros2 topic "
+                "echo); TOPIC is one of the names 'crewsim topics' lists.\n\noptions:\n%s  --count N      "
+                "            stop after N samples\n  --timeout S                give up after S seconds\n"
+                "  --quiet                    count only\n",
+                kCommonOptions);
+    return 0;
+  }
   CliOptions o;
   std::vector<std::string> pos;
   msg::TypeId type{};
