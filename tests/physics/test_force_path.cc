@@ -62,9 +62,9 @@ TEST(ForcePath, RigFilesOfASyntheticCrewRowTheSameRace) {
   const auto forced_stats = forced.Run({});
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(forced_stats.finished);
-  // Interpolating the samples (Catmull-Rom kinematics, linear force) is all
-  // that differs. Measured: 0.54 % at 100 Hz (the seat's turnaround at the
-  // catch is smoothed over two samples), under 0.2 % at 250 Hz and 1 kHz.
+  // Interpolating the samples (C2 B-spline for kinematics and force) is all
+  // that differs. Measured at 100 Hz: 0.013 % (an interpolating Catmull-Rom
+  // with a linear force gave 0.54 %).
   EXPECT_TRUE(test::RelNear(forced_stats.t_end, closed_stats.t_end, 2e-3))
       << "closed " << closed_stats.t_end << " s, forced " << forced_stats.t_end << " s";
 }

@@ -1,6 +1,6 @@
 // A closed-loop synthetic rower: stroke kinematics and handle force over the
 // stroke cycle, driven through the water by a blade-slip law (blade_slip.h).
-// (Body profiles: half-cosine blends with warped progress, smooth_step.h.)
+// (Body profiles: smoothstep blends with warped progress, smooth_step.h.)
 //
 // Beyond the paper, which prescribes measured forces, this rower lets the
 // water push back: during the drive the handle force is a published-shape

@@ -4,7 +4,7 @@
 // per-seat loads and per-stroke metrics. No DDS here.
 //
 // Jitter-buffer policy (docs/services.md): every seat is a live RecordedSeat
-// (Catmull-Rom through its samples) and the boat is integrated only up to
+// (a C2 cubic B-spline on its sample grid) and the boat is integrated only up to
 // t_int = now - jitter_delay_s, so every sample around t_int (the cubic needs
 // two samples after it) has arrived from stations publishing at >= 2 /
 // jitter_delay_s. A sample at or before t_int arrives too late to be used
