@@ -138,7 +138,7 @@ double Capacity(int crews, int pace, int models, double seconds) {
   for (auto& c : all) {
     session::IntegratorOptions io;
     io.distance_m = 0.0;
-    io.max_time_s = 1e6;
+    io.max_time_s = 36000.0;
     io.output_rate_hz = 100.0;
     c.in = std::make_unique<session::IntegratorCore>(cfg, io, session::IntegratorSinks{}, [](const std::string&) {});
     for (int i = 0; i < 8; ++i) {
@@ -168,7 +168,9 @@ double Capacity(int crews, int pace, int models, double seconds) {
     }
     for (auto& o : ops) o->StateAt(now);
   }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() / seconds;
+  const double f = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() / seconds;
+  if (!all.empty()) std::printf("  (crew 1 rowed %.1f m in %.0f s)\n", all[0].in->last_state().distance, seconds);
+  return f;
 }
 
 }  // namespace
@@ -194,6 +196,11 @@ int main(int argc, char** argv) {
       std::printf("capacity: %2d 8+ crews (8 stations + integrator each, 100 Hz), 0 opponents: %.3f wall s per session s%s\n",
                   n, f, f <= 1.0 ? " (real time)" : " (NOT real time)");
       std::fflush(stdout);
+    }
+    {
+      const double f = Capacity(16, 32, 32, 5.0);
+      std::printf("capacity: 16 8+ crews + 32 pace boats + 32 model 8+ crews in one process: %.3f wall s per session s%s\n",
+                  f, f <= 1.0 ? " (real time)" : " (NOT real time)");
     }
     for (auto [pace, models] : {std::pair{64, 0}, std::pair{0, 1}, std::pair{0, 4}}) {
       const double f = Capacity(0, pace, models, 5.0);
