@@ -1,0 +1,210 @@
+// Unit tests of crewsim::apps without DDS traffic: message conversion round
+// trips, the process list of `crewsim launch`, AppOptions bounds, and the
+// subcommands' exit codes for usage and file errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "crewsim/apps/apps.h"
+#include "crewsim/apps/messages.h"
+#include "crewsim/apps/session_clock.h"
+#include "crewsim/util/check.h"
+
+#ifndef CREWSIM_EXE
+#error "CREWSIM_EXE must name the crewsim executable"
+#endif
+
+namespace crewsim::apps {
+namespace {
+
+race::SessionFile Session() {
+  return race::ParseSessionText(
+      "session: unit\n"
+      "dds: {vendor: cyclonedds, domain: 7}\n"
+      "crews:\n"
+      "  - id: duo\n"
+      "    boat: 2x\n"
+      "    seats:\n"
+      "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
+      "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
+      "opponents:\n"
+      "  - {id: pace, kind: pace, split_500m_s: 100}\n"
+      "races:\n"
+      "  - {id: heat, distance_m: 500, lanes: [duo, pace]}\n",
+      "/tmp/unit-session.yaml");
+}
+
+TEST(AppsMessages, BoatAndRaceNumbers) {
+  const auto s = Session();
+  EXPECT_EQ(BoatNumber(s, "duo"), 1u);
+  EXPECT_EQ(BoatNumber(s, "pace"), 2u);
+  EXPECT_EQ(BoatIdOf(s, 2), "pace");
+  EXPECT_EQ(BoatIdOf(s, 9), "");
+  EXPECT_EQ(RaceNumber(s, "heat"), 1u);
+  EXPECT_THROW(BoatNumber(s, "nobody"), Error);
+  EXPECT_THROW(RaceNumber(s, "final"), Error);
+}
+
+TEST(AppsMessages, RowerSampleRoundTrip) {
+  session::RowerSampleOut o;
+  o.crew = "duo";
+  o.seat = 2;
+  o.n_oars = 2;
+  o.t = 1.25;
+  o.sample.t = 1.25;
+  o.sample.x_SF = 0.41;
+  o.sample.theta = 1.2;
+  o.sample.phi = {-0.8, -0.79};
+  o.sample.alpha = {0.05, 0.06};
+  o.sample.F = {310.0, 305.0};
+  msg::RowerSample m = ToMsg(o, 1);
+  EXPECT_EQ(m.boat_id, 1u);
+  EXPECT_EQ(m.seat, 2);
+  EXPECT_EQ(m.valid, msg::kRowerValidOar0 | msg::kRowerValidOar1 | msg::kRowerValidSeat);
+  m.header.writer_id = 77;
+  m.header.seq = 5;
+  const session::RowerSampleOut b = FromMsg(m, "duo");
+  EXPECT_EQ(b.station_id, 77u);
+  EXPECT_EQ(b.seq, 5u);
+  EXPECT_EQ(b.seat, 2);
+  EXPECT_EQ(b.n_oars, 2);
+  EXPECT_EQ(b.sample.t, 1.25);
+  EXPECT_EQ(b.sample.x_SF, 0.41);
+  EXPECT_EQ(b.sample.phi, o.sample.phi);
+  EXPECT_EQ(b.sample.alpha, o.sample.alpha);
+  EXPECT_EQ(b.sample.F, o.sample.F);
+  EXPECT_TRUE(std::isnan(b.sample.theta));  // not carried by the IDL
+}
+
+TEST(AppsMessages, BoatStateLoadsAndRace) {
+  session::BoatStateOut bs;
+  bs.t = 3.0;
+  bs.distance = 12.5;
+  bs.speed = 4.2;
+  bs.seat_count = 2;
+  bs.seat_present[1] = true;
+  const msg::BoatState m = ToMsg(bs, 1);
+  EXPECT_EQ(m.distance, 12.5);
+  EXPECT_EQ(m.seat_count, 2);
+  EXPECT_FALSE(m.seat_present[0]);
+  EXPECT_TRUE(m.seat_present[1]);
+  const msg::BoatState o = ToMsg(race::OpponentState{2.0, 8.0, 5.0}, 2);
+  EXPECT_NEAR(o.split_500, 100.0, 1e-12);
+  const msg::BoatState h = HeldBoatState(-1.5, 1, 2);
+  EXPECT_EQ(h.t, -1.5);
+  EXPECT_EQ(h.distance, 0.0);
+  session::SeatLoadsOut l;
+  l.seat = 2;
+  l.Px = 1;
+  l.Py = 2;
+  l.Qy = 3;
+  l.Tx = 4;
+  l.Ty = 5;
+  l.F = 6;
+  const msg::SeatLoads ml = ToMsg(l, 1);
+  EXPECT_EQ(ml.P_H.x, 1.0);
+  EXPECT_EQ(ml.Q_H.y, 3.0);
+  EXPECT_EQ(ml.T_H[0].y, 5.0);
+  EXPECT_EQ(ml.F_handles_total, 6.0);
+
+  const auto s = Session();
+  race::RaceStateOut r;
+  r.race_id = "heat";
+  r.phase = race::RacePhase::kFinished;
+  r.distance_m = 500;
+  r.lanes.resize(2);
+  r.lanes[0].lane = 1;
+  r.lanes[0].boat_id = "duo";
+  r.lanes[0].finished = true;
+  r.lanes[0].finish_time_s = 101.0;
+  r.lanes[1].lane = 2;
+  r.lanes[1].boat_id = "pace";
+  r.lanes[1].finished = true;
+  r.lanes[1].finish_time_s = 99.0;
+  r.finish_order = {2, 1};
+  const msg::RaceState mr = ToMsg(r, s, 123);
+  EXPECT_EQ(mr.race_id, 1u);
+  EXPECT_EQ(mr.t_start_ns, 123);
+  EXPECT_EQ(mr.lane_count, 2);
+  ASSERT_EQ(mr.finish_order.size(), 2u);
+  EXPECT_EQ(mr.finish_order[0].boat_id, 2u);
+  EXPECT_EQ(mr.finish_order[0].lane, 2);
+  EXPECT_EQ(mr.finish_order[1].finish_time, 101.0);
+}
+
+TEST(AppsClock, RaceTimeAndWallTimeAreInverse) {
+  SessionClock c{1'000'000'000'000, 2.0};
+  EXPECT_DOUBLE_EQ(c.At(1'500'000'000'000), 1000.0);  // 500 s of wall time at speed 2
+  EXPECT_EQ(c.WallNs(10.0), 1'000'000'000'000 + 5'000'000'000);
+  EXPECT_DOUBLE_EQ(c.At(c.WallNs(-3.0)), -3.0);
+}
+
+TEST(AppsLaunch, OneProcessPerRoleAndSeat) {
+  const auto s = Session();
+  LaunchOptions lo;
+  lo.app.session_path = s.path;
+  lo.app.vendor = transport::Vendor::kFastDds;
+  lo.app.domain = 9;
+  lo.app.jitter_delay_s = 0.05;
+  lo.exe = "/bin/crewsim";
+  const auto specs = BuildLaunchSpecs(s, lo);
+  ASSERT_EQ(specs.size(), 5u);
+  EXPECT_EQ(specs[0].name, "race");
+  EXPECT_TRUE(specs[0].terminal);
+  EXPECT_EQ(specs[1].name, "opponents");
+  EXPECT_EQ(specs[2].name, "integrator/duo");
+  EXPECT_EQ(specs[3].name, "station/duo/1");
+  EXPECT_EQ(specs[4].name, "station/duo/2");
+  for (std::size_t i = 1; i < specs.size(); ++i) EXPECT_FALSE(specs[i].terminal);
+  const std::vector<std::string> want{"/bin/crewsim", "station", "--session", s.path, "--dds", "fastdds",
+                                      "--domain",     "9",       "--speed",   "1",    "--crew", "duo",
+                                      "--seat",       "2"};
+  EXPECT_EQ(specs[4].argv, want);
+  const auto& in = specs[2].argv;
+  EXPECT_NE(std::find(in.begin(), in.end(), "--jitter-delay"), in.end());
+  EXPECT_EQ(std::find(specs[3].argv.begin(), specs[3].argv.end(), "--jitter-delay"), specs[3].argv.end());
+}
+
+TEST(AppsOptions, BoundsThrow) {
+  AppOptions o;
+  EXPECT_THROW(o.validate(), Error);  // no session
+  o.session_path = "x.yaml";
+  EXPECT_NO_THROW(o.validate());
+  o.speed = 0.05;
+  EXPECT_THROW(o.validate(), Error);
+  o.speed = 25.0;
+  EXPECT_THROW(o.validate(), Error);
+  o.speed = 1.0;
+  o.domain = 231;
+  EXPECT_THROW(o.validate(), Error);
+  o.domain = -1;
+  o.jitter_delay_s = 0.001;
+  EXPECT_THROW(o.validate(), Error);
+  o.jitter_delay_s = 0.6;
+  EXPECT_THROW(o.validate(), Error);
+  o.jitter_delay_s = 0.1;
+  EXPECT_NO_THROW(o.validate());
+}
+
+int Exit(const std::string& args) {
+  const int rc = std::system((std::string(CREWSIM_EXE) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(AppsCommands, ExitCodes) {
+  EXPECT_EQ(Exit("launch --help"), 0);
+  EXPECT_EQ(Exit("launch"), 2);                       // no file
+  EXPECT_EQ(Exit("launch x.yaml --bogus 1"), 2);      // unknown flag
+  EXPECT_EQ(Exit("launch x.yaml --dds rti"), 2);      // unknown vendor
+  EXPECT_EQ(Exit("launch /nonexistent.yaml"), 1);     // file error
+  EXPECT_EQ(Exit("station --session x.yaml"), 2);     // no --crew
+  EXPECT_EQ(Exit("integrator --session /nonexistent.yaml --crew a"), 1);
+  EXPECT_EQ(Exit("launch x.yaml --speed 50"), 1);     // out of range
+}
+
+}  // namespace
+}  // namespace crewsim::apps
