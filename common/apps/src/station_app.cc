@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "app_util.h"
+#include "line_seat.h"
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/sim/crew_builder.h"
@@ -33,13 +34,17 @@ int StationApp::Run() {
 
   // The source, built as `crewsim simulate` builds the seat.
   std::unique_ptr<session::StationSource> source;
+  LineSeatSource* line = nullptr;
   const auto pdd = physics::MakePdd(physics::PddFlywheel::kConcept2, 5);
   if (seat_spec.input == race::SeatInput::kRig) {
     source = std::make_unique<session::RigFileReplaySource>(
         session::RigFileReplaySource::FromFile(seat_spec.body.rig_file, pdd));
+  } else if (seat_spec.input == race::SeatInput::kLine) {
+    const auto boat_model = sim::BuildCrewInputs(crew->crew, {}).model;
+    auto l = std::make_unique<LineSeatSource>(seat_spec.line, boat_model->seats[static_cast<std::size_t>(seat_ - 1)].rig.n_oars);
+    line = l.get();
+    source = std::move(l);
   } else {
-    CREWSIM_THROW_UNLESS(seat_spec.input == race::SeatInput::kSynthetic, role,
-                         ": line-protocol seats are not wired to DDS yet (use source: synthetic or rig)");
     const sim::CrewInputs inputs = sim::BuildCrewInputs(crew->crew, {});
     session::SyntheticSourceOptions so;
     so.sample_rate_hz = rate;
@@ -94,16 +99,24 @@ int StationApp::Run() {
   // Wake just after each sample's slot on the wall clock.
   std::int64_t k = static_cast<std::int64_t>(std::floor(std::max(0.0, clock.Now()) * rate));
   while (!stopping()) {
+    if (line != nullptr) line->Pump(0);
     core.SetBoatSpeed(boat_speed.load());
     core.Poll(clock.Now(), emit);
     if (core.finished()) break;
     ++k;
+    if (line != nullptr) {
+      line->Pump(1);  // a live rig: poll its input every ms, samples are due on arrival
+      continue;
+    }
     SleepUntilNs(clock.WallNs(static_cast<double>(k) / rate) + 100000, this);
   }
   const auto& c = core.counters();
-  std::printf("counters: station %s/%d emitted=%llu withheld=%llu rejected=%llu decimated=%llu\n", crew_.c_str(), seat_,
+  std::printf("counters: station %s/%d emitted=%llu withheld=%llu rejected=%llu decimated=%llu line_before_start=%llu "
+              "parse_errors=%llu\n", crew_.c_str(), seat_,
               static_cast<unsigned long long>(c.emitted), static_cast<unsigned long long>(withheld),
-              static_cast<unsigned long long>(c.rejected.total()), static_cast<unsigned long long>(c.decimated));
+              static_cast<unsigned long long>(c.rejected.total()), static_cast<unsigned long long>(c.decimated),
+              static_cast<unsigned long long>(line != nullptr ? line->before_start() : 0),
+              static_cast<unsigned long long>(c.parse_errors));
   std::fflush(stdout);
   return 0;
 }
