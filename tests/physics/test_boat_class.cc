@@ -32,3 +32,25 @@ TEST(BoatClass, RejectsUnknownNameWithTheAcceptedList) {
 
 }  // namespace
 }  // namespace crewsim::physics
+
+#include <cmath>
+
+#include "crewsim/physics/frames.h"
+
+namespace crewsim::physics {
+namespace {
+
+// The right-hand side's SinCos agrees with libm over its polynomial range and
+// falls back to libm beyond it.
+TEST(Frames, SinCosMatchesLibm) {
+  double worst = 0.0;
+  for (double x = -2.0; x <= 2.0; x += 1e-4) {
+    double s = 0.0, c = 0.0;
+    SinCos(x, &s, &c);
+    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  }
+  EXPECT_LT(worst, 1e-15);
+}
+
+}  // namespace
+}  // namespace crewsim::physics

@@ -24,7 +24,8 @@ struct TrunkMotion {
 
 TrunkMotion Trunk(const SeatModel& seat, const SeatKinematics& k) {
   const double r = seat.seg.c_trunk * seat.seg.l_trunk;
-  const double c = std::cos(k.theta), s = std::sin(k.theta);
+  double s = 0.0, c = 1.0;
+  SinCos(k.theta, &s, &c);
   const Vector2 e(c, s), e_perp(-s, c);
   TrunkMotion t;
   t.p = seat.rig.p_HF_H + Vector2(k.x_SF, seat.rig.h_SF) + r * e;
@@ -77,7 +78,8 @@ Aggregates Aggregate(const CrewBoatModel& model, const SeatKinematics* seats) {
 void ComputeCrewDynamics(const CrewBoatModel& model, const HullState& hull,
                          const SeatKinematics* seats, CrewDynamicsResult* out) {
   const Aggregates agg = Aggregate(model, seats);
-  const double c = std::cos(hull.psi), s = std::sin(hull.psi);
+  double s = 0.0, c = 1.0;
+  SinCos(hull.psi, &s, &c);
   const Vector2 ex(c, s), ey(-s, c);                 // hull axes in W
   const Vector2 V_H(hull.X_dot, hull.Y_dot);
   const double v = ex.dot(V_H);

@@ -158,7 +158,8 @@ void SyntheticRower::Evaluate(double t, double phi, double v, SeatKinematics* ou
   k.n_oars = rig_.n_oars;
   k.present = true;
   double phi_dot = 0.0, F = 0.0;
-  const double sin_phi = std::sin(phi), cos_phi = std::cos(phi);  // one sincos
+  double sin_phi = 0.0, cos_phi = 1.0;
+  SinCos(phi, &sin_phi, &cos_phi);
   switch (phase_) {
     case Phase::kHold: {
       k.x_SF = rig_.x_SF_catch;

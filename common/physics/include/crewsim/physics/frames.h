@@ -43,6 +43,29 @@ inline double Cross2(const Vector2& a, const Vector2& b) {
 inline Vector2 PerpZ(const Vector2& v) { return {-v.y(), v.x()}; }
 
 inline constexpr double kPi = 3.14159265358979323846;
+
+/// sin and cos of x together, for the right-hand side's oar, trunk and pitch
+/// angles (|x| <= 1.6 rad: a Taylor series of x/2 to degree 16, error below
+/// 2e-16, then the double-angle formulas; beyond that range, libm). A few
+/// times cheaper than libm's sincos, which was the largest single cost of the
+/// crew-boat right-hand side.
+inline void SinCos(double x, double* s, double* c) {
+  if (!(x >= -1.6 && x <= 1.6)) {
+    *s = std::sin(x);
+    *c = std::cos(x);
+    return;
+  }
+  const double h = 0.5 * x, h2 = h * h;
+  // sin h = h (1 - h^2/3! + h^4/5! - ...), cos h = 1 - h^2/2! + h^4/4! - ...
+  const double sh =
+      h * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880 +
+           h2 * (-1.0 / 39916800 + h2 * (1.0 / 6227020800.0 + h2 * (-1.0 / 1307674368000.0))))))));
+  const double ch =
+      1.0 + h2 * (-0.5 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320 + h2 * (-1.0 / 3628800 +
+            h2 * (1.0 / 479001600.0 + h2 * (-1.0 / 87178291200.0 + h2 * (1.0 / 20922789888000.0))))))));
+  *s = 2.0 * sh * ch;
+  *c = (ch - sh) * (ch + sh);
+}
 inline constexpr double DegToRad(double deg) { return deg * kPi / 180.0; }
 inline constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
 
