@@ -6,6 +6,7 @@
 // (multicast discovery). The crew can only finish if its samples crossed a->b
 // and its boat states b->a; host c must receive boat states.
 // Needs root and `ip netns`; otherwise skipped with the reason printed.
+#include "netns_hosts.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,61 +24,23 @@ namespace {
 
 constexpr const char* kSubnet = "10.231.9.";  // only inside the namespaces this test creates
 
-int Sh(const std::string& script) {
-  const int rc = std::system(("bash -c '" + script + "'").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 255;
-}
+using crewsim::test::Sh;
 
 class E2eNetNs : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    if (::geteuid() != 0) {
-      skip_ = "not root: creating network namespaces needs CAP_NET_ADMIN";
-      return;
-    }
-    if (Sh("command -v ip >/dev/null && ip netns list >/dev/null 2>&1") != 0) {
-      skip_ = "`ip netns` is not available";
-      return;
-    }
-    prefix_ = "cse2e" + std::to_string(::getpid());
-    std::ostringstream s;
-    s << "set -e; ip netns add " << Ns("sw") << "; ip -n " << Ns("sw") << " link add br0 type bridge;"
-      << " ip -n " << Ns("sw") << " link set br0 type bridge mcast_snooping 0;"
-      << " ip -n " << Ns("sw") << " link set br0 up;";
-    int host = 1;
-    for (const char* h : {"a", "b", "c"}) {
-      s << " ip netns add " << Ns(h) << ";"
-        << " ip -n " << Ns(h) << " link add eth0 type veth peer name p" << h << " netns " << Ns("sw") << ";"
-        << " ip -n " << Ns("sw") << " link set p" << h << " master br0 up;"
-        << " ip -n " << Ns(h) << " addr add " << kSubnet << host << "/24 dev eth0;"
-        << " ip -n " << Ns(h) << " link set eth0 multicast on up;"
-        << " ip -n " << Ns(h) << " link set lo up;"
-        << " ip -n " << Ns(h) << " route add 224.0.0.0/4 dev eth0;";
-      ++host;
-    }
-    if (Sh(s.str()) != 0) {
-      skip_ = "could not create the namespaces (no CAP_SYS_ADMIN in this container?)";
-      TearDownTestSuite();
-      return;
-    }
-    if (Sh("ip netns exec " + Ns("a") + " timeout 3 bash -c \"echo >/dev/tcp/" + kSubnet + "3/9\" 2>&1 | grep -q refused") != 0) {
-      skip_ = "namespaces created but the bridge does not forward";
-    }
-  }
-  static void TearDownTestSuite() {
-    if (prefix_.empty()) return;
-    Sh("for n in sw a b c; do ip netns del " + prefix_ + "$n 2>/dev/null; done; true");
-  }
+  static void SetUpTestSuite() { skip_ = net_.Create("cse2e" + std::to_string(::getpid()), kSubnet); }
+  static void TearDownTestSuite() { net_.Destroy(); }
   void SetUp() override {
     if (!skip_.empty()) {
       std::printf("skipped: %s\n", skip_.c_str());
       GTEST_SKIP() << skip_;
     }
   }
-  static std::string Ns(const std::string& h) { return prefix_ + h; }
-  static std::string prefix_, skip_;
+  static std::string Ns(const std::string& h) { return net_.Ns(h); }
+  static crewsim::test::ThreeHostNetwork net_;
+  static std::string skip_;
 };
-std::string E2eNetNs::prefix_;
+crewsim::test::ThreeHostNetwork E2eNetNs::net_;
 std::string E2eNetNs::skip_;
 
 std::string SessionYaml(int domain) {

@@ -3,6 +3,7 @@
 // Runs crewsim-dds-tools processes inside the namespaces with the LAN profile (multicast
 // discovery, both vendors) and the Discovery Server over TCP profile (Fast DDS).
 // Needs root and `ip netns`; otherwise every test is skipped with the reason printed.
+#include "netns_hosts.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,69 +25,28 @@ namespace {
 // Subnet used only inside the namespaces this test creates.
 constexpr const char* kSubnet = "10.231.7.";
 
-int Sh(const std::string& script) {
-  const int rc = std::system(("bash -c '" + script + "'").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 255;
-}
+using crewsim::test::Sh;
 
 class NetNs : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    if (::geteuid() != 0) {
-      skip_reason_ = "not root: creating network namespaces needs CAP_NET_ADMIN";
-      return;
-    }
-    if (Sh("command -v ip >/dev/null && ip netns list >/dev/null 2>&1") != 0) {
-      skip_reason_ = "`ip netns` is not available";
-      return;
-    }
-    prefix_ = "csnet" + std::to_string(::getpid());
-    std::ostringstream s;
-    s << "set -e; ip netns add " << Ns("sw") << "; ip -n " << Ns("sw") << " link add br0 type bridge;"
-      << " ip -n " << Ns("sw") << " link set br0 type bridge mcast_snooping 0;"
-      << " ip -n " << Ns("sw") << " link set br0 up;";
-    int host = 1;
-    for (const char* h : {"a", "b", "c"}) {
-      s << " ip netns add " << Ns(h) << ";"
-        << " ip -n " << Ns(h) << " link add eth0 type veth peer name p" << h << " netns " << Ns("sw") << ";"
-        << " ip -n " << Ns("sw") << " link set p" << h << " master br0 up;"
-        << " ip -n " << Ns(h) << " addr add " << kSubnet << host << "/24 dev eth0;"
-        << " ip -n " << Ns(h) << " link set eth0 multicast on up;"
-        << " ip -n " << Ns(h) << " link set lo up;"
-        << " ip -n " << Ns(h) << " route add 224.0.0.0/4 dev eth0;";
-      ++host;
-    }
-    if (Sh(s.str()) != 0) {
-      skip_reason_ = "could not create the namespaces (no CAP_SYS_ADMIN in this container?)";
-      TearDownTestSuite();
-      return;
-    }
-    // Connectivity check across the bridge, bounded.
-    // (no ping on minimal images: a TCP connect to a closed port must be *refused*, which
-    // proves the packet crossed the bridge and back.)
-    if (Sh("ip netns exec " + Ns("a") + " timeout 3 bash -c \"echo >/dev/tcp/" + kSubnet +
-           "3/9\" 2>&1 | grep -q refused") != 0) {
-      skip_reason_ = "namespaces created but the bridge does not forward";
-    }
+    skip_reason_ = net_.Create("csnet" + std::to_string(::getpid()), kSubnet);
   }
-  static void TearDownTestSuite() {
-    if (prefix_.empty()) return;
-    Sh("for n in sw a b c; do ip netns del " + prefix_ + "$n 2>/dev/null; done; true");
-  }
+  static void TearDownTestSuite() { net_.Destroy(); }
   void SetUp() override {
     if (!skip_reason_.empty()) GTEST_SKIP() << skip_reason_;
   }
-  static std::string Ns(const std::string& h) { return prefix_ + h; }
+  static std::string Ns(const std::string& h) { return net_.Ns(h); }
   static std::string Tool(const std::string& h) {
     return "ip netns exec " + Ns(h) + " " + CREWSIM_DDS_TOOLS + " ";
   }
-  static std::string Ip(int host) { return kSubnet + std::to_string(host); }
+  static std::string Ip(int host) { return net_.Ip(host); }
 
-  static std::string prefix_;
+  static crewsim::test::ThreeHostNetwork net_;
   static std::string skip_reason_;
   testing::ShmGuard shm_;
 };
-std::string NetNs::prefix_;
+crewsim::test::ThreeHostNetwork NetNs::net_;
 std::string NetNs::skip_reason_;
 
 std::string NetNsTool(const std::string& h) {
