@@ -73,6 +73,16 @@ struct SessionRun {
 /// Runs the session in `yaml` (domain `domain`) with the recorder on `vendor`;
 /// `edit` may change the process list (vendors per role, fault flags, extra
 /// processes). Every wait is bounded by `timeout_s`.
+/// The two-seat crew most e2e sessions row: a 2x of two synthetic stations.
+inline const char* DuoCrewYaml() {
+  return "crews:\n"
+         "  - id: duo\n"
+         "    boat: 2x\n"
+         "    seats:\n"
+         "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
+         "      - {name: B, height_m: 1.88, mass_kg: 86}\n";
+}
+
 inline SessionRun RunSession(const std::string& tag, const std::string& yaml, int domain, transport::Vendor vendor,
                       const std::function<void(std::vector<race::ProcessSpec>&)>& edit = {},
                       double timeout_s = 120.0) {

@@ -12,12 +12,7 @@ std::string SessionYaml(int domain) {
   return "session: e2e-faults\n"
          "dds: {vendor: fastdds, domain: " + std::to_string(domain) + ", network: loopback}\n"
          "rates: {seat_sample_hz: 100, boat_state_hz: 100, race_state_hz: 10}\n"
-         "crews:\n"
-         "  - id: duo\n"
-         "    boat: 2x\n"
-         "    seats:\n"
-         "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
-         "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
+         + DuoCrewYaml() +
          "opponents:\n"
          "  - {id: slow, kind: pace, split_500m_s: 200}\n"
          "races:\n"
