@@ -82,14 +82,7 @@ TEST(Anthropometry, DefaultsEqualThe185m85kgRower) {
   EXPECT_NO_THROW(d.validate());
 }
 
-void ExpectThrowsNaming(const std::function<void()>& f, const std::string& field) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an error naming " << field;
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
-}
+using test::ExpectThrowsNaming;
 
 TEST(Anthropometry, FactoryBoundsThrow) {
   for (double h : {1.39, 2.21}) {

@@ -118,14 +118,7 @@ TEST(Oar, PortAndStarboardMirrorEachOther) {
                                  HandFromOarAngles(a, 0.88, OarSide::kPort), 1e-15));
 }
 
-void ExpectThrowsNaming(const std::function<void()>& f, const std::string& field) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an error naming " << field;
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
-}
+using test::ExpectThrowsNaming;
 
 TEST(Oar, EveryBoundThrows) {
   struct Case {

@@ -199,12 +199,7 @@ TEST(RowerModel, NewtonAndMomentBalanceForTheWholeRower) {
 }
 
 void ExpectThrowsWith(const std::function<void()>& f, const std::string& text) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an error containing " << text;
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
+  test::ExpectThrowsNaming(f, text);
 }
 
 TEST(RowerModel, EveryBoundThrows) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+
+#include "crewsim/util/check.h"
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -41,6 +43,18 @@ inline ::testing::AssertionResult RelNear(double actual, double expected, double
   return ::testing::AssertionFailure()
          << "actual " << actual << " vs expected " << expected << ": relative error "
          << std::abs(actual - expected) / std::abs(expected) << " > " << rel;
+}
+
+/// Runs f and expects a crewsim::Error whose message contains `text` (a
+/// field name, a bound): every validate() bound is tested with it.
+template <typename F>
+void ExpectThrowsNaming(F&& f, const std::string& text) {
+  try {
+    f();
+    ADD_FAILURE() << "expected an error naming " << text;
+  } catch (const ::crewsim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
 }
 
 /// Path of a file in the source tree (CREWSIM_SOURCE_DIR is set by ctest).
