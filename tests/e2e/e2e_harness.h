@@ -5,6 +5,7 @@
 // finish time of `crewsim simulate` (sim::RunSimulate) on the recorded samples.
 #pragma once
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -220,6 +221,7 @@ inline double OfflineFinish(const SessionRun& run, const std::string& crew_id, d
       physics::RigSample s;
       s.t = m.t;
       s.x_SF = m.x_seat;
+      if ((m.valid & msg::kRowerValidTrunk) != 0) s.theta = m.theta_trunk;
       for (std::size_t k = 0; k < 2; ++k) {
         s.phi[k] = m.phi[k];
         s.alpha[k] = m.alpha[k];
@@ -230,16 +232,17 @@ inline double OfflineFinish(const SessionRun& run, const std::string& crew_id, d
     }
     std::sort(seat.begin(), seat.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
     const auto file = run.dir / ("seat" + std::to_string(i + 1) + ".csv");
-    // As config::WriteRigFile, without the theta column (RowerSample carries no
-    // trunk angle: the live integrator used the upright rule, so does this run)
-    // and with 17 digits (the physics is sensitive to 9-digit rounding).
+    // As config::WriteRigFile (the theta column only when the stations sent
+    // the trunk angle), with 17 digits so the replay sees the same numbers.
+    const bool theta = !seat.empty() && std::isfinite(seat.front().theta);
     std::ofstream out(file);
-    out << "t_s,seat_m";
+    out << "t_s,seat_m" << (theta ? ",theta_rad" : "");
     for (int j = 1; j <= n_oars; ++j) out << ",phi_" << j << "_rad,alpha_" << j << "_rad,F_" << j << "_N";
     out << "\n";
     out.precision(17);
     for (const auto& s : seat) {
       out << s.t << "," << s.x_SF;
+      if (theta) out << "," << s.theta;
       for (std::size_t q = 0; q < static_cast<std::size_t>(n_oars); ++q) out << "," << s.phi[q] << "," << s.alpha[q] << "," << s.F[q];
       out << "\n";
     }

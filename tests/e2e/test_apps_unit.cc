@@ -1,6 +1,7 @@
 // Unit tests of crewsim::apps without DDS traffic: message conversion round
 // trips, the process list of `crewsim launch`, AppOptions bounds, and the
 // subcommands' exit codes for usage and file errors.
+#include <limits>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -64,7 +65,7 @@ TEST(AppsMessages, RowerSampleRoundTrip) {
   msg::RowerSample m = ToMsg(o, 1);
   EXPECT_EQ(m.boat_id, 1u);
   EXPECT_EQ(m.seat, 2);
-  EXPECT_EQ(m.valid, msg::kRowerValidOar0 | msg::kRowerValidOar1 | msg::kRowerValidSeat);
+  EXPECT_EQ(m.valid, msg::kRowerValidOar0 | msg::kRowerValidOar1 | msg::kRowerValidSeat | msg::kRowerValidTrunk);
   m.header.writer_id = 77;
   m.header.seq = 5;
   const session::RowerSampleOut b = FromMsg(m, "duo");
@@ -77,7 +78,13 @@ TEST(AppsMessages, RowerSampleRoundTrip) {
   EXPECT_EQ(b.sample.phi, o.sample.phi);
   EXPECT_EQ(b.sample.alpha, o.sample.alpha);
   EXPECT_EQ(b.sample.F, o.sample.F);
-  EXPECT_TRUE(std::isnan(b.sample.theta));  // not carried by the IDL
+  EXPECT_EQ(b.sample.theta, 1.2);
+  // Without a trunk angle the valid bit is clear and the integrator gets NaN
+  // (the paper's shoulders-above-the-seat rule).
+  o.sample.theta = std::numeric_limits<double>::quiet_NaN();
+  const msg::RowerSample m2 = ToMsg(o, 1);
+  EXPECT_EQ(m2.valid & msg::kRowerValidTrunk, 0u);
+  EXPECT_TRUE(std::isnan(FromMsg(m2, "duo").sample.theta));
 }
 
 TEST(AppsMessages, BoatStateLoadsAndRace) {

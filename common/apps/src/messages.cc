@@ -49,6 +49,10 @@ msg::RowerSample ToMsg(const session::RowerSampleOut& s, std::uint32_t boat) {
     m.valid |= j == 0 ? msg::kRowerValidOar0 : msg::kRowerValidOar1;
   }
   m.x_seat = s.sample.x_SF;
+  if (std::isfinite(s.sample.theta)) {  // trunk angle measured (or synthesised)
+    m.theta_trunk = s.sample.theta;
+    m.valid |= msg::kRowerValidTrunk;
+  }
   return m;
 }
 
@@ -62,7 +66,10 @@ session::RowerSampleOut FromMsg(const msg::RowerSample& m, const std::string& cr
   s.t = m.t;
   s.sample.t = m.t;
   s.sample.x_SF = m.x_seat;
-  s.sample.theta = std::numeric_limits<double>::quiet_NaN();
+  // Without a trunk angle the integrator uses the paper's rule (shoulders
+  // above the seat).
+  s.sample.theta = (m.valid & msg::kRowerValidTrunk) != 0 ? m.theta_trunk
+                                                          : std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = 0; k < 2; ++k) {
     s.sample.alpha[k] = m.alpha[k];
     s.sample.phi[k] = m.phi[k];
