@@ -5,10 +5,13 @@
 // planar pose and rates (world frame) followed by each seat source's states
 // (the synthetic rower's oar angle and handle work). Phase changes of the
 // synthetic rowers (catch, finish) and the finish line are roots of event
-// functions; at each root the seat switches phase and the integrator is
-// re-initialised at the root with the last step size, so no step straddles a
-// discontinuity of the right-hand side. Samples are produced at a fixed
-// output interval from ARKODE's dense output (no extra steps).
+// functions. A step that contains a root is undone and re-integrated exactly
+// to it (events with a known time are landed on directly), the seat switches
+// phase at that integrated state and the integrator restarts there with the
+// step size that was working: no step straddles a discontinuity of the
+// right-hand side, and no interpolation error enters the state
+// (docs/model.md, section 3). Samples are produced at a fixed output interval
+// from ARKODE's dense output (no extra steps).
 #pragma once
 
 #include <functional>
