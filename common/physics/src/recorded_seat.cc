@@ -85,14 +85,17 @@ bool RecordedSeat::Push(const RigSample& s, std::string* why) {
 }
 
 double RecordedSeat::GridPeriod() const {
-  // The rig's sample period: the median of the first (up to 15) intervals.
-  if (grid_h_ > 0.0 && grid_from_ == samples_.front().t) return grid_h_;
+  // The rig's sample period: the median of the first (up to 15) intervals,
+  // anchored at the first sample; fixed once known (with at least 8 samples)
+  // so that dropping old history in a live seat never moves the grid.
+  if (grid_h_ > 0.0 && (grid_fixed_ || samples_.size() < 8)) return grid_h_;
   std::array<double, 15> d{};
   std::size_t m = 0;
   for (std::size_t i = 0; i + 1 < samples_.size() && m < d.size(); ++i) d[m++] = samples_[i + 1].t - samples_[i].t;
   std::nth_element(d.begin(), d.begin() + static_cast<long>(m / 2), d.begin() + static_cast<long>(m));
   grid_h_ = d[m / 2];
   grid_from_ = samples_.front().t;
+  grid_fixed_ = samples_.size() >= 8;
   return grid_h_;
 }
 
@@ -127,7 +130,7 @@ void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKin
   // themselves; a jittered or gapped stream (a lost packet) still gives a C2
   // signal, with the gap bridged linearly.
   const double h = GridPeriod();
-  const double t_ref = samples_.front().t;
+  const double t_ref = grid_from_;  // fixed once: trimming a live history must not shift the grid
   const double g = std::floor((tc - t_ref) / h);
   const double u = (tc - t_ref) / h - g;
   struct Bracket {

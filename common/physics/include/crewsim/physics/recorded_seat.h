@@ -76,6 +76,7 @@ class RecordedSeat final : public SeatSource {
   LiveSeatOptions live_opt_;
   mutable std::size_t cursor_ = 0;  // last interval used: O(1) lookups in time order
   mutable double grid_h_ = 0.0, grid_from_ = 0.0;  // B-spline grid period and its anchor
+  mutable bool grid_fixed_ = false;
   double GridPeriod() const;
 };
 
