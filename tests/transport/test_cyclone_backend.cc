@@ -478,9 +478,15 @@ void CrossVendorBurst(Vendor writer_vendor, Vendor reader_vendor, int domain) {
   EXPECT_EQ(r->status().lost, 0u);
   const auto all = r->take_all();
   ASSERT_FALSE(all.empty());
+  // The newest sample (highest sequence number) is the last one written. Not
+  // necessarily the last taken: a Cyclone reader hands a large backlog over
+  // grouped by instance (seat), so order across seats is not kept.
+  const auto newest = std::max_element(all.begin(), all.end(), [](const RowerSample& a, const RowerSample& b) {
+    return a.header.seq < b.header.seq;
+  });
   RowerSample expected = Rower(5, static_cast<uint8_t>(1 + (kN - 1) % 8), kN - 1);
-  expected.header = all.back().header;
-  EXPECT_EQ(all.back(), expected);
+  expected.header = newest->header;
+  EXPECT_EQ(*newest, expected);
 }
 TEST(CycloneBackend, CycloneToFastDds) { CrossVendorBurst(Vendor::kCycloneDds, Vendor::kFastDds, 212); }
 TEST(CycloneBackend, FastDdsToCyclone) { CrossVendorBurst(Vendor::kFastDds, Vendor::kCycloneDds, 213); }
