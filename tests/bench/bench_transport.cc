@@ -2,7 +2,7 @@
 // one reader, for every writer/reader vendor pair built, in one run, on the loopback
 // profile, writer and reader in SEPARATE processes (in one process both vendors take
 // intra-process shortcuts that a crew session never sees).
-//   bench_transport [--latency-samples N] [--seconds S] [--domain D]
+//   bench_transport [--latency-samples N] [--seconds S] [--domain D] [--pair W:R]
 // For each pair the main process spawns itself as the reader (--child-reader VENDOR) and
 // is the writer:
 //  * latency: RowerSample with the rower_sample QoS from deploy/qos/topics.yaml (no
@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <string>
@@ -40,7 +41,24 @@ struct Options {
   double seconds = 3.0;
   int domain = 220;  // 220..223: clear of the tests (2..199, Cyclone backend tests 200..215)
   std::string child_reader;  // vendor name when this process is the reader
+  std::string pair;          // "W:R" runs only that writer:reader pair (e.g. fastdds:fastdds)
+  int writers = 1;           // writer participants in the throughput phase
+  double rate = 0.0;         // offered samples/s in all (0: a KEEP_ALL burst, as fast as it goes)
 };
+
+constexpr const char* kUsage =
+    "usage: bench_transport [--latency-samples N] [--seconds S] [--domain D] [--pair W:R]\n"
+    "  one-way latency and sustained RowerSample/s for every writer -> reader vendor pair,\n"
+    "  writer and reader in two processes, loopback profile; a markdown table on stdout.\n"
+    "  --latency-samples N  samples at 1 kHz for the latency (default 5000)\n"
+    "  --seconds S          length of the throughput burst (default 3)\n"
+    "  --domain D           first DDS domain; pair k uses D + k (default 220)\n"
+    "  --pair W:R           only this pair, W and R in {fastdds, cyclonedds}\n"
+    "  --writers N          writer participants (threads) in the throughput phase, like N\n"
+    "                       stations into one integrator (default 1)\n"
+    "  --rate R             offered samples/s in all, paced per 1 ms, with the deployed\n"
+    "                       rower_sample QoS (KEEP_LAST 64: a slow reader shows as lost);\n"
+    "                       0 (default): a reliable KEEP_ALL burst as fast as it goes\n";
 
 ParticipantConfig Config(Vendor v, int domain, const char* name) {
   ParticipantConfig c;
@@ -56,9 +74,12 @@ Qos LatencyQos() {
   q.deadline = 0.0;
   return q;
 }
-Qos ThroughputQos() {
+// Burst (rate 0): reliable KEEP_ALL, the writer blocks while the history is full. Paced:
+// the deployed rower_sample QoS (reliable KEEP_LAST 64), so a reader that cannot keep up
+// loses samples (sequence gaps) instead of slowing the writers down.
+Qos ThroughputQos(double rate) {
   Qos q = Participant::TopicQos("rower_sample");
-  q.history = Qos::History::kKeepAll;
+  if (rate <= 0.0) q.history = Qos::History::kKeepAll;
   q.deadline = 0.0;
   return q;
 }
@@ -95,7 +116,7 @@ int RunReader(const Options& o) {
   });
   std::atomic<uint64_t> received{0};
   std::atomic<int64_t> first{0}, last{0};
-  auto rt = p.create_reader<msg::RowerSample>("bench_throughput", ThroughputQos(), [&](const msg::RowerSample&) {
+  auto rt = p.create_reader<msg::RowerSample>("bench_throughput", ThroughputQos(o.rate), [&](const msg::RowerSample&) {
     const int64_t now = Clock::now().time_since_epoch().count();
     if (received++ == 0) first = now;
     last = now;
@@ -124,14 +145,14 @@ int RunReader(const Options& o) {
 void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& o) {
   const std::string cmd = std::string(self) + " --child-reader " + std::string(VendorName(rv)) + " --domain " +
                           std::to_string(domain) + " --latency-samples " + std::to_string(o.latency_samples) +
-                          " --seconds " + std::to_string(o.seconds);
+                          " --seconds " + std::to_string(o.seconds) + " --rate " + std::to_string(o.rate);
   FILE* child = ::popen(cmd.c_str(), "r");
   CREWSIM_THROW_UNLESS(child != nullptr, "cannot start ", cmd);
   uint64_t sent = 0;
   {
     Participant p(Config(wv, domain, "bench-writer"));
     auto wl = p.create_writer<msg::RowerSample>("bench_latency", LatencyQos());
-    auto wt = p.create_writer<msg::RowerSample>("bench_throughput", ThroughputQos());
+    auto wt = p.create_writer<msg::RowerSample>("bench_throughput", ThroughputQos(o.rate));
     CREWSIM_THROW_UNLESS(wl->wait_for_readers(1, 20s) && wt->wait_for_readers(1, 20s), "reader did not match");
     std::this_thread::sleep_for(1s);  // both sides have discovered each other
     msg::RowerSample s = Sample();
@@ -143,13 +164,48 @@ void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& 
       std::this_thread::sleep_until(next);
     }
     std::this_thread::sleep_for(500ms);
-    const auto end = Clock::now() + std::chrono::duration<double>(o.seconds);
-    while (Clock::now() < end) {
-      s.seat = static_cast<uint8_t>(1 + sent % 8);
-      s.header.t_source_ns = 0;
-      wt->write(s);
-      ++sent;
+    // Throughput: writer 0 is this participant; writers 1.. are their own participants
+    // (one per station in a session), each in its own thread, all into the one reader.
+    std::vector<std::unique_ptr<Participant>> extra;
+    std::vector<Writer<msg::RowerSample>*> writers{wt.get()};
+    std::vector<std::unique_ptr<Writer<msg::RowerSample>>> extra_writers;
+    for (int w = 1; w < o.writers; ++w) {
+      extra.push_back(std::make_unique<Participant>(Config(wv, domain, "bench-writer-extra")));
+      extra_writers.push_back(extra.back()->create_writer<msg::RowerSample>("bench_throughput", ThroughputQos(o.rate)));
+      writers.push_back(extra_writers.back().get());
+      CREWSIM_THROW_UNLESS(writers.back()->wait_for_readers(1, 20s), "reader did not match writer ", w);
     }
+    if (o.writers > 1) std::this_thread::sleep_for(1s);
+    std::atomic<uint64_t> total{0};
+    const auto end = Clock::now() + std::chrono::duration<double>(o.seconds);
+    std::vector<std::thread> threads;
+    for (int w = 0; w < o.writers; ++w) {
+      threads.emplace_back([&, w] {
+        msg::RowerSample ts = Sample();
+        uint64_t n = 0;
+        // Paced: every 1 ms this writer's share of the offered rate, as a batch.
+        const double per_ms = o.rate / 1000.0 / o.writers;
+        double due = 0.0;
+        auto tick = Clock::now();
+        while (Clock::now() < end) {
+          due += per_ms;
+          const uint64_t until = o.rate > 0.0 ? static_cast<uint64_t>(due) : n + 1;
+          for (; n < until; ++n) {
+            ts.boat_id = static_cast<uint32_t>(1 + w);
+            ts.seat = static_cast<uint8_t>(1 + n % 8);
+            ts.header.t_source_ns = 0;
+            writers[static_cast<size_t>(w)]->write(ts);
+          }
+          if (o.rate > 0.0) {
+            tick += 1ms;
+            std::this_thread::sleep_until(tick);
+          }
+        }
+        total += n;
+      });
+    }
+    for (auto& t : threads) t.join();
+    sent = total.load();
     std::this_thread::sleep_for(3s);  // keep the writer for retransmissions
   }
   char line[256] = {0};
@@ -174,15 +230,28 @@ void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& 
 
 int main(int argc, char** argv) {
   Options o;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--latency-samples")) o.latency_samples = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--seconds")) o.seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--domain")) o.domain = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--child-reader")) o.child_reader = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--pair")) o.pair = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--writers")) o.writers = std::max(1, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--rate")) o.rate = std::max(0.0, std::atof(argv[i + 1]));
     else {
-      std::fprintf(stderr, "usage: bench_transport [--latency-samples N] [--seconds S] [--domain D]\n");
+      std::fprintf(stderr, "bench_transport: unknown option '%s'\n%s", argv[i], kUsage);
       return 2;
     }
+  }
+  if (argc % 2 == 0) {
+    std::fprintf(stderr, "bench_transport: option '%s' needs a value\n%s", argv[argc - 1], kUsage);
+    return 2;
   }
   try {
     if (!o.child_reader.empty()) return RunReader(o);
@@ -192,7 +261,11 @@ int main(int argc, char** argv) {
     int d = o.domain;
     const std::vector<Vendor> vendors = AvailableVendors();
     for (Vendor wv : vendors) {
-      for (Vendor rv : vendors) RunPair(argv[0], wv, rv, d++, o);
+      for (Vendor rv : vendors) {
+        const std::string name = std::string(VendorName(wv)) + ":" + std::string(VendorName(rv));
+        if (o.pair.empty() || o.pair == name) RunPair(argv[0], wv, rv, d, o);
+        ++d;
+      }
     }
   } catch (const crewsim::Error& e) {
     std::fprintf(stderr, "bench_transport: %s\n", e.what());

@@ -81,6 +81,9 @@ bool RecordedSeat::Push(const RigSample& s, std::string* why) {
     cursor_ = 0;
   }
   samples_.push_back(s);
+  // Live: fix the grid at the 8th sample, whenever the seat is first evaluated, so
+  // that FinalUntil() and the signal do not depend on when the integrator looks.
+  if (live_ && !grid_fixed_ && samples_.size() >= 8) GridPeriod();
   return true;
 }
 
@@ -101,6 +104,14 @@ double RecordedSeat::GridPeriod() const {
 
 bool RecordedSeat::PresentAt(double t) const {
   return !samples_.empty() && t - samples_.back().t <= live_opt_.timeout_s && t >= samples_.front().t - 1e-9;
+}
+
+double RecordedSeat::FinalUntil() const {
+  if (samples_.size() < 8) return -HUGE_VAL;
+  const double h = GridPeriod();
+  // 1e-9 of a period: a sample stamped on its grid point counts as at it.
+  const double m = std::floor((samples_.back().t - grid_from_) / h + 1e-9);
+  return grid_from_ + (m - 1.0) * h;
 }
 
 void RecordedSeat::Evaluate(double t, const double* /*y*/, double /*v*/, SeatKinematics* out) const {

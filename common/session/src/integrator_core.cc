@@ -188,7 +188,7 @@ bool IntegratorCore::Tick(double now) {
   now_ = std::max(now_, now);
   ticked_ = true;
   if (finished_) return false;
-  const double t_target = now - opt_.jitter_delay_s;
+  const double t_target = TargetTime(now);
   if (!sim_) {
     if (t_target <= 0.0) return true;
     // Start once the first samples are in, so the boat floats in the crew's
@@ -212,6 +212,22 @@ bool IntegratorCore::Tick(double now) {
     FlushPending(true);
   }
   return running;
+}
+
+double IntegratorCore::TargetTime(double now) const {
+  const double t_wait = now - opt_.jitter_delay_s;  // the longest wait for a late seat
+  if (!opt_.release_early) return t_wait;
+  // Early release: as far as every reporting seat's signal is final. A seat holds the
+  // boat back only while it reports (a sample within the presence timeout) and its grid
+  // is fixed; a silent seat, or one that has just joined, cannot hold it back longer
+  // than the jitter delay.
+  double t_ready = HUGE_VAL;
+  for (const Seat& seat : seats_) {
+    if (seat.t_last < now - opt_.live.timeout_s) continue;
+    t_ready = std::min(t_ready, seat.rs->FinalUntil());
+  }
+  if (t_ready == HUGE_VAL) return t_wait;
+  return std::max(t_wait, std::min(t_ready, now));
 }
 
 void IntegratorCore::OnBoatSample(const physics::BoatSample& b) {

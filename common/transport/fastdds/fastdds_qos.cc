@@ -104,6 +104,11 @@ dds::DataWriterQos MapWriterQos(const Qos& qos) {
   // heartbeat, so the period bounds the throughput after a stall).
   out.reliable_writer_qos().times.heartbeatPeriod = ToDuration(kHeartbeatPeriod);
   out.reliable_writer_qos().times.nackResponseDelay = ToDuration(kNackResponseDelay);
+  // No HEARTBEAT piggybacked on DATA: each one makes every reader answer with an ACKNACK
+  // on its receive thread. Measured (bench_transport --rate, fastdds -> fastdds, paced
+  // 40 000 samples/s): with piggyback 23 515 of 119 960 samples lost, without 0; the
+  // periodic heartbeat above still drives repairs.
+  out.reliable_writer_qos().disable_heartbeat_piggyback = true;
   // Classic CDR only (fastcdr 1.x); Cyclone reads XCDR1 (DEPENDENCIES.md 2).
   out.representation().m_value.clear();
   out.representation().m_value.push_back(dds::XCDR_DATA_REPRESENTATION);

@@ -67,6 +67,13 @@ class RecordedSeat final : public SeatSource {
   double t_end() const { return samples_.back().t; }
   /// True when a sample at most timeout_s old exists at time t (live).
   bool PresentAt(double t) const;
+  /// Live: the signal is final for t <= FinalUntil(): no later sample can change
+  /// it. The spline on [g_k, g_k+1] blends the control values at g_k-1 .. g_k+2,
+  /// and a control value is known once a sample at or after its grid time is in,
+  /// so with the newest sample in [g_m, g_m+1) the signal is final up to g_m-1
+  /// (one to two sample periods behind the newest sample). -inf until the sample
+  /// grid is fixed (8 samples).
+  double FinalUntil() const;
 
  private:
   std::vector<RigSample> samples_;

@@ -4,11 +4,14 @@
 // per-seat loads and per-stroke metrics. No DDS here.
 //
 // Jitter-buffer policy (docs/services.md): every seat is a live RecordedSeat
-// (a C2 cubic B-spline on its sample grid) and the boat is integrated only up to
-// t_int = now - jitter_delay_s, so every sample around t_int (the cubic needs
-// two samples after it) has arrived from stations publishing at >= 2 /
-// jitter_delay_s. A sample at or before t_int arrives too late to be used
-// (it would rewrite integrated history): it is dropped and counted. A seat
+// (a C2 cubic B-spline on its sample grid). The boat is integrated up to
+//   t_int = max(now - jitter_delay_s, min over reporting seats of FinalUntil)
+// (capped at now): as soon as every reporting seat's newest sample makes its
+// signal final there (one to two sample periods behind it: the cubic blends the
+// samples around t), and otherwise no later than the jitter delay, which bounds
+// the wait for a late or silent seat (release_early = false: always the delay).
+// A sample at or before t_int arrives too late to be used (it would rewrite
+// integrated history): it is dropped and counted. A seat
 // with no sample for LiveSeatOptions::timeout_s at t_int is absent: flagged
 // in the boat state and rowed as a passive body holding its last posture
 // (blade out) until samples come again; a seat that never reported holds an
@@ -43,7 +46,11 @@ inline constexpr int kMaxSeats = 8;
 struct IntegratorOptions {
   std::string crew = "crew";        ///< the crew id it integrates (samples of others are rejected)
   double output_rate_hz = 100.0;    ///< boat state, loads: issue 4 default 100 Hz; [1, 1000]
-  double jitter_delay_s = 0.03;     ///< integrate to now - delay; [0.005, 0.5] s
+  double jitter_delay_s = 0.03;     ///< longest wait for a late seat: integrate at least to now - delay; [0.005, 0.5] s
+  /// Integrate as soon as every reporting seat's samples are in (FinalUntil), not
+  /// only at now - jitter_delay_s. The result is the same boat (the signals are
+  /// final); only the latency changes.
+  bool release_early = true;
   double claim_release_s = 2.0;     ///< a silent owner loses its seat after this; [0.1, 60] s
   double max_lead_s = 1.0;          ///< samples further ahead of now are rejected (bad clock); [0.05, 60] s
   physics::LiveSeatOptions live;    ///< presence timeout (0.25 s), history kept
@@ -122,9 +129,11 @@ class IntegratorCore {
 
   SampleVerdict OnRowerSample(const RowerSampleOut& s);
 
-  /// Integrates to now - jitter_delay_s, emitting outputs at each output
-  /// time passed. Returns false once the boat has finished (or max_time_s).
+  /// Integrates to the release time (see the policy above), emitting outputs at
+  /// each output time passed. Returns false once the boat has finished (or max_time_s).
   bool Tick(double now);
+  /// Where Tick(now) would integrate to.
+  double TargetTime(double now) const;
 
   double integrated_time() const;
   const IntegratorCounters& counters() const { return counters_; }
