@@ -67,6 +67,15 @@ struct SessionRun {
     }
     return -1;
   }
+  /// Value of `key=` in the "counters: integrator CREW" line of process `name` (a
+  /// shared integrator prints one line per crew); -1 if absent.
+  long long CrewCounter(const std::string& name, const std::string& crew, const std::string& key) const {
+    for (const auto& l : Lines(name, "counters: integrator " + crew + " ")) {
+      const auto p = l.find(" " + key + "=");
+      if (p != std::string::npos) return std::stoll(l.substr(p + key.size() + 2));
+    }
+    return -1;
+  }
   /// The last race state received (the final one when the race finished).
   const msg::RaceState* FinalRace() const { return races.empty() ? nullptr : &races.back(); }
 };

@@ -176,6 +176,23 @@ TEST(AppsLaunch, OneProcessPerRoleAndSeat) {
   EXPECT_EQ(std::find(specs[3].argv.begin(), specs[3].argv.end(), "--jitter-delay"), specs[3].argv.end());
 }
 
+TEST(AppsLaunch, SharedIntegratorIsOneProcessForEveryCrew) {
+  auto s = Session();
+  s.shared_integrator = true;
+  LaunchOptions lo;
+  lo.app.session_path = s.path;
+  lo.app.vendor = transport::Vendor::kFastDds;
+  lo.exe = "/bin/crewsim";
+  const auto specs = BuildLaunchSpecs(s, lo);
+  ASSERT_EQ(specs.size(), 5u);
+  EXPECT_EQ(specs[2].name, "integrator");
+  const auto& in = specs[2].argv;
+  const auto crew = std::find(in.begin(), in.end(), "--crew");
+  ASSERT_NE(crew, in.end());
+  EXPECT_EQ(*(crew + 1), "all");
+  for (const auto& sp : specs) EXPECT_NE(sp.name.rfind("integrator/", 0), 0u) << sp.name;
+}
+
 TEST(AppsOptions, BoundsThrow) {
   AppOptions o;
   EXPECT_THROW(o.validate(), Error);  // no session

@@ -95,5 +95,56 @@ TEST(E2eSession, StationsFastIntegratorCyclone) {
   RemoveDir(run);
 }
 
+// Two crews in one integrator process (`integrators: shared`, `--crew all`): both
+// boats row, race and finish as in their own processes.
+TEST(E2eSession, SharedIntegratorTwoCrews) {
+  const std::string yaml =
+      "session: e2e-shared\n"
+      "dds: {vendor: fastdds, domain: 154, network: loopback}\n"
+      "rates: {seat_sample_hz: 100, boat_state_hz: 100, race_state_hz: 10}\n"
+      "integrators: shared\n"
+      "crews:\n"
+      "  - id: duo\n"
+      "    boat: 2x\n"
+      "    seats:\n"
+      "      - {name: A, height_m: 1.78, mass_kg: 74, rate_spm: 32, power_W: 250}\n"
+      "      - {name: B, height_m: 1.90, mass_kg: 88, rate_spm: 31, power_W: 300, start_delay_s: 0.02}\n"
+      "  - id: solo\n"
+      "    boat: 1x\n"
+      "    seats:\n"
+      "      - {name: C, height_m: 1.84, mass_kg: 80, rate_spm: 30, power_W: 200}\n"
+      "opponents:\n"
+      "  - {id: fast, kind: pace, split_500m_s: 80}\n"
+      "races:\n"
+      "  - {id: heat, distance_m: 100, countdown_s: 3, lanes: [duo, solo, fast], dnf_timeout_s: 5, max_duration_s: 60}\n";
+  const SessionRun run = RunSession("shared", yaml, 154, transport::Vendor::kFastDds);
+  EXPECT_FALSE(run.timed_out);
+  EXPECT_EQ(run.exit_code, 0);
+  // One integrator process for both crews.
+  EXPECT_FALSE(run.Lines("integrator", "").empty());
+  EXPECT_TRUE(run.Lines("integrator/", "").empty());
+  const auto order = FinishOrder(run);
+  ASSERT_EQ(order.size(), 3u);
+  EXPECT_EQ(order[0], "fast");
+  EXPECT_EQ(order[1], "duo");   // a double beats a single of similar rowers
+  EXPECT_EQ(order[2], "solo");
+  for (const std::string crew : {"duo", "solo"}) {
+    const double live = FinishTime(run, crew);
+    const double offline = OfflineFinish(run, crew, 100.0);
+    std::printf("shared integrator: %s finish over DDS %.4f s, crewsim simulate on the recorded samples %.4f s "
+                "(%.3f %%)\n", crew.c_str(), live, offline, 100.0 * (live - offline) / offline);
+    ASSERT_GT(offline, 0.0);
+    EXPECT_NEAR(live, offline, kFinishRelTol * offline) << crew;
+    const long long accepted = run.CrewCounter("integrator", crew, "accepted");
+    EXPECT_GT(accepted, crew == "duo" ? 2000 : 1000) << crew;
+    EXPECT_EQ(run.CrewCounter("integrator", crew, "rejected_invalid"), 0) << crew;
+    EXPECT_LE(run.CrewCounter("integrator", crew, "late_dropped"), accepted / 200) << crew;
+    ExpectLoadsForEverySeat(run, crew);
+  }
+  EXPECT_EQ(run.samples_status.lost, 0u);
+  EXPECT_EQ(run.loads_status.lost, 0u);
+  RemoveDir(run);
+}
+
 }  // namespace
 }  // namespace crewsim::e2e

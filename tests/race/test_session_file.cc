@@ -108,10 +108,14 @@ TEST(SessionFile, GoodTextLoads) {
   const SessionFile s = ParseSessionText(kGood, "/tmp/good.yaml");
   EXPECT_EQ(s.domain, 7);
   EXPECT_EQ(s.races[0].lanes.size(), 2u);
+  EXPECT_FALSE(s.shared_integrator);
+  EXPECT_TRUE(ParseSessionText(std::string(kGood) + "integrators: shared\n", "/tmp/good.yaml").shared_integrator);
+  EXPECT_FALSE(ParseSessionText(std::string(kGood) + "integrators: per_crew\n", "/tmp/good.yaml").shared_integrator);
 }
 
 TEST(SessionFile, RejectsBadFilesWithFileKeyAndLine) {
   ExpectRejected("session: t", "session: t\ncolour: red", {"line 2", "unknown key 'colour'"});
+  ExpectRejected("session: t", "session: t\nintegrators: pooled", {"line 2", "'pooled'", "per_crew or shared"});
   ExpectRejected("{name: X,", "{nmae: X,", {"line 7", "unknown key 'nmae'", "seats[1]"});
   ExpectRejected("lanes: [a, p]", "lanes: [a, q]", {"line 11", "'q' is neither a crew nor an opponent"});
   ExpectRejected("boat: 1x", "boat: 2x", {"a 2x has 2 seats but the list has 1", "line 7"});

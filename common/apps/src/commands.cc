@@ -158,14 +158,31 @@ int RunStationCommand(int argc, char** argv) {
 
 int RunIntegratorCommand(int argc, char** argv) {
   static const std::string usage =
-      std::string("usage: crewsim integrator --session FILE --crew ID [options]\n"
-                  "  integrates one crew boat from its stations' samples\n") +
-      kCommonHelp + "  --jitter-delay S  jitter buffer, s (default 0.03)\n";
+      std::string("usage: crewsim integrator --session FILE --crew ID[,ID...]|all [options]\n"
+                  "  integrates crew boats from their stations' samples: one crew, several\n"
+                  "  (comma-separated) or every crew of the session (all), in one process\n") +
+      kCommonHelp + "  --jitter-delay S  longest wait for a late seat, s (default 0.03)\n";
   return Guard("integrator", usage.c_str(), argc, argv, With({"crew", "jitter-delay"}), [&](const Parsed& p) {
     AppOptions o = Common(p);
     o.jitter_delay_s = Number(p, "jitter-delay", -1.0);
-    if (Str(p, "crew").empty()) throw Usage("--crew ID is required");
-    IntegratorApp app(o, Str(p, "crew"));
+    const std::string list = Str(p, "crew");
+    if (list.empty()) throw Usage("--crew ID is required");
+    std::vector<std::string> crews;
+    std::size_t from = 0;
+    for (;;) {
+      const std::size_t comma = list.find(',', from);
+      const std::string id = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+      if (id.empty()) throw Usage("--crew '" + list + "': empty crew id");
+      crews.push_back(id);
+      if (comma == std::string::npos) break;
+      from = comma + 1;
+    }
+    if (crews.size() > 1) {
+      for (const auto& c : crews) {
+        if (c == "all") throw Usage("--crew: 'all' stands alone");
+      }
+    }
+    IntegratorApp app(o, crews);
     return RunApp(app);
   });
 }

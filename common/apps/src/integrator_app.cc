@@ -1,5 +1,12 @@
-// IntegratorApp: one crew boat over DDS (apps.h).
+// IntegratorApp: one or more crew boats over DDS, one participant (apps.h).
+//
+// Wakes on every rower sample (and at least every millisecond of session time for the
+// jitter-delay bound and the held state before the start), so a boat state leaves as
+// soon as the samples that complete it are in (IntegratorOptions::release_early).
+#include <condition_variable>
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -9,91 +16,35 @@
 #include "crewsim/util/check.h"
 
 namespace crewsim::apps {
+namespace {
 
-IntegratorApp::IntegratorApp(AppOptions o, std::string crew) : o_(std::move(o)), crew_(std::move(crew)) {}
+// Row on past the line: the race service finds the crossing between the two reports
+// that straddle it (race_control.h); a boat stopped exactly at the line (the finish
+// event lands within the root tolerance, maybe a hair short of it) would never be seen
+// to cross.
+constexpr double kRunOutM = 10.0;
 
-int IntegratorApp::Run() {
-  o_.validate();
-  const race::SessionFile s = race::LoadSessionFile(o_.session_path);
-  const race::SessionCrew* crew = s.FindCrew(crew_);
-  CREWSIM_THROW_UNLESS(crew != nullptr, "integrator: session '", s.name, "' has no crew '", crew_, "'");
-  const race::RaceParams* rp = s.RaceOf(crew_);
-  CREWSIM_THROW_UNLESS(rp != nullptr, "integrator: crew '", crew_, "' is in no race");
-  const std::uint32_t race = RaceNumber(s, rp->id);
-  const std::uint32_t boat = BoatNumber(s, crew_);
-  const std::string role = "integrator " + crew_;
-  const int n_seats = static_cast<int>(crew->seats.size());
+// One crew boat of this process.
+struct Lane {
+  std::string crew;
+  std::uint32_t boat = 0, race = 0;
+  int n_seats = 0;
+  double distance_m = 0.0;
+  std::unique_ptr<session::IntegratorCore> core;
+  std::int64_t t0 = 0;         // start signal, ns (0: not heard)
+  std::int64_t next_held = 0;  // next held state before the start, ns
+  bool announced = false, running = false, reported = false;
+  std::uint64_t after_finish = 0, before_start = 0;
+  std::vector<session::RowerSampleOut> inbox, batch;
+};
 
-  transport::Participant p(MakeParticipantConfig(s, o_, "integrator-" + crew_));
-  auto state_w = p.create_writer<msg::BoatState>();
-  auto loads_w = p.create_writer<msg::SeatLoads>();
-  auto stroke_w = p.create_writer<msg::StrokeMetrics>();
-  std::mutex mu;
-  std::vector<session::RowerSampleOut> inbox;
-  auto samples_r = p.create_reader<msg::RowerSample>([&](const msg::RowerSample& m) {
-    if (m.boat_id != boat) return;  // another crew's seat
-    std::lock_guard<std::mutex> lock(mu);
-    inbox.push_back(FromMsg(m, crew_));
-  });
-  RaceWatch watch(p);
-
-  session::IntegratorOptions io;
-  io.crew = crew_;
-  io.output_rate_hz = s.rates.boat_state_hz;
-  // Row on past the line: the race service finds the crossing between the two
-  // reports that straddle it (race_control.h); a boat stopped exactly at the
-  // line (the finish event lands within the root tolerance, maybe a hair short
-  // of it) would never be seen to cross.
-  constexpr double kRunOutM = 10.0;
-  io.distance_m = rp->distance_m + kRunOutM;
-  if (o_.jitter_delay_s >= 0.0) io.jitter_delay_s = o_.jitter_delay_s;
-  session::IntegratorSinks sinks;
-  sinks.boat_state = [&](const session::BoatStateOut& b) { state_w->write(ToMsg(b, boat)); };
-  sinks.seat_loads = [&](const session::SeatLoadsOut& l) { loads_w->write(ToMsg(l, boat)); };
-  sinks.stroke_metrics = [&](const session::StrokeMetricsOut& m) { stroke_w->write(ToMsg(m, boat)); };
-  session::IntegratorCore core(crew->crew, io, sinks, [&](const std::string& l) { LogLine("integrator", l); });
-
-  const std::int64_t t0 = watch.WaitForStart(race, *this);
-  const SessionClock clock{t0, o_.speed};
-  // Held at the start line until the start signal.
-  const double held_dt = 1.0 / s.rates.boat_state_hz;
-  while (t0 != 0 && !stopping() && clock.Now() < 0.0) {
-    state_w->write(HeldBoatState(clock.Now(), boat, n_seats));
-    SleepUntilNs(transport::NowNs() + static_cast<std::int64_t>(held_dt / o_.speed * 1e9), this);
-  }
-  if (t0 != 0) LogLine(role, "racing: " + std::to_string(n_seats) + " seats, " + std::to_string(rp->distance_m) + " m");
-  std::vector<session::RowerSampleOut> batch;
-  bool running = t0 != 0;
-  bool reported = false;
-  std::uint64_t after_finish = 0;
-  const std::int64_t tick_ns = static_cast<std::int64_t>(1e6 / o_.speed);  // 1 ms of wall time per session ms
-  while (!stopping()) {
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      batch.swap(inbox);
-    }
-    if (running) {
-      for (const auto& smp : batch) core.OnRowerSample(smp);
-    } else {
-      after_finish += batch.size();  // the boat is home: nothing to integrate
-    }
-    batch.clear();
-    if (running) {
-      running = core.Tick(clock.Now());
-      if (!running && !reported) {
-        reported = true;
-        LogLine(role, "run-out done (" + std::to_string(kRunOutM) + " m past the line) at t = " +
-                          std::to_string(core.last_state().t) + " s");
-      }
-    }
-    SleepUntilNs(transport::NowNs() + (running ? tick_ns : 20'000'000), this);
-  }
-  const auto& c = core.counters();
+void PrintCounters(const Lane& l) {
+  const auto& c = l.core->counters();
   std::printf(
       "counters: integrator %s accepted=%llu rejected_duplicate_station=%llu rejected_invalid=%llu "
       "invalid_non_finite=%llu invalid_time=%llu invalid_range=%llu late_dropped=%llu seat_takeovers=%llu "
-      "seat_absences=%llu seat_returns=%llu seats_present=%d after_finish=%llu\n",
-      crew_.c_str(), static_cast<unsigned long long>(c.accepted),
+      "seat_absences=%llu seat_returns=%llu seats_present=%d after_finish=%llu before_start=%llu\n",
+      l.crew.c_str(), static_cast<unsigned long long>(c.accepted),
       static_cast<unsigned long long>(c.rejected_duplicate_station),
       static_cast<unsigned long long>(c.rejected_invalid),
       static_cast<unsigned long long>(c.invalid[session::SampleFault::kNonFinite]),
@@ -101,7 +52,129 @@ int IntegratorApp::Run() {
       static_cast<unsigned long long>(c.invalid[session::SampleFault::kOutOfRange]),
       static_cast<unsigned long long>(c.late_dropped), static_cast<unsigned long long>(c.seat_takeovers),
       static_cast<unsigned long long>(c.seat_absences), static_cast<unsigned long long>(c.seat_returns),
-      c.seats_present, static_cast<unsigned long long>(after_finish));
+      c.seats_present, static_cast<unsigned long long>(l.after_finish),
+      static_cast<unsigned long long>(l.before_start));
+}
+
+}  // namespace
+
+IntegratorApp::IntegratorApp(AppOptions o, std::vector<std::string> crews)
+    : o_(std::move(o)), crews_(std::move(crews)) {}
+
+int IntegratorApp::Run() {
+  o_.validate();
+  const race::SessionFile s = race::LoadSessionFile(o_.session_path);
+  std::vector<std::string> ids = crews_;
+  if (ids.size() == 1 && ids[0] == "all") {
+    ids.clear();
+    for (const auto& c : s.crews) ids.push_back(c.id);
+  }
+  CREWSIM_THROW_UNLESS(!ids.empty(), "integrator: no crew given");
+  std::string name = "integrator-" + ids[0];
+  if (ids.size() > 1) name += "+" + std::to_string(ids.size() - 1);
+  const std::string role = ids.size() == 1 ? "integrator " + ids[0] : "integrator (" + std::to_string(ids.size()) + " crews)";
+
+  transport::Participant p(MakeParticipantConfig(s, o_, name));
+  auto state_w = p.create_writer<msg::BoatState>();
+  auto loads_w = p.create_writer<msg::SeatLoads>();
+  auto stroke_w = p.create_writer<msg::StrokeMetrics>();
+
+  std::vector<std::unique_ptr<Lane>> lanes;
+  std::map<std::uint32_t, Lane*> by_boat;
+  for (const std::string& id : ids) {
+    const race::SessionCrew* crew = s.FindCrew(id);
+    CREWSIM_THROW_UNLESS(crew != nullptr, "integrator: session '", s.name, "' has no crew '", id, "'");
+    const race::RaceParams* rp = s.RaceOf(id);
+    CREWSIM_THROW_UNLESS(rp != nullptr, "integrator: crew '", id, "' is in no race");
+    auto lane = std::make_unique<Lane>();
+    Lane& l = *lane;
+    l.crew = id;
+    l.boat = BoatNumber(s, id);
+    l.race = RaceNumber(s, rp->id);
+    l.n_seats = static_cast<int>(crew->seats.size());
+    l.distance_m = rp->distance_m;
+    CREWSIM_THROW_UNLESS(by_boat.emplace(l.boat, &l).second, "integrator: crew '", id, "' given twice");
+    session::IntegratorOptions io;
+    io.crew = id;
+    io.output_rate_hz = s.rates.boat_state_hz;
+    io.distance_m = rp->distance_m + kRunOutM;
+    if (o_.jitter_delay_s >= 0.0) io.jitter_delay_s = o_.jitter_delay_s;
+    session::IntegratorSinks sinks;
+    const std::uint32_t boat = l.boat;
+    sinks.boat_state = [&state_w, boat](const session::BoatStateOut& b) { state_w->write(ToMsg(b, boat)); };
+    sinks.seat_loads = [&loads_w, boat](const session::SeatLoadsOut& x) { loads_w->write(ToMsg(x, boat)); };
+    sinks.stroke_metrics = [&stroke_w, boat](const session::StrokeMetricsOut& m) { stroke_w->write(ToMsg(m, boat)); };
+    l.core = std::make_unique<session::IntegratorCore>(crew->crew, io, sinks,
+                                                       [](const std::string& line) { LogLine("integrator", line); });
+    lanes.push_back(std::move(lane));
+  }
+
+  std::mutex mu;
+  std::condition_variable cv;
+  bool pending = false;
+  auto samples_r = p.create_reader<msg::RowerSample>([&](const msg::RowerSample& m) {
+    const auto it = by_boat.find(m.boat_id);
+    if (it == by_boat.end()) return;  // another process's crew
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      it->second->inbox.push_back(FromMsg(m, it->second->crew));
+      pending = true;
+    }
+    cv.notify_one();
+  });
+  RaceWatch watch(p);
+
+  const double held_dt = 1.0 / s.rates.boat_state_hz;
+  const std::int64_t held_ns = static_cast<std::int64_t>(held_dt / o_.speed * 1e9);
+  const std::int64_t tick_ns = static_cast<std::int64_t>(1e6 / o_.speed);  // 1 ms of session time
+  while (!stopping()) {
+    {
+      std::unique_lock<std::mutex> lock(mu);
+      if (!pending) cv.wait_for(lock, std::chrono::nanoseconds(tick_ns));
+      pending = false;
+      for (auto& l : lanes) l->batch.swap(l->inbox);
+    }
+    const std::int64_t wall = transport::NowNs();
+    for (auto& lp : lanes) {
+      Lane& l = *lp;
+      if (l.t0 == 0) l.t0 = watch.t_start_ns(l.race);
+      if (l.t0 == 0) {  // the race has not been started: nothing to row yet
+        l.before_start += l.batch.size();
+        l.batch.clear();
+        continue;
+      }
+      const SessionClock clock{l.t0, o_.speed};
+      const double now = clock.Now();
+      if (now < 0.0) {  // held at the start line until the start signal
+        l.before_start += l.batch.size();
+        l.batch.clear();
+        if (wall >= l.next_held) {
+          state_w->write(HeldBoatState(now, l.boat, l.n_seats));
+          l.next_held = wall + held_ns;
+        }
+        continue;
+      }
+      if (!l.announced) {
+        l.announced = l.running = true;
+        LogLine(role, "racing " + l.crew + ": " + std::to_string(l.n_seats) + " seats, " +
+                          std::to_string(l.distance_m) + " m");
+      }
+      if (l.running) {
+        for (const auto& smp : l.batch) l.core->OnRowerSample(smp);
+        l.running = l.core->Tick(now);
+        if (!l.running && !l.reported) {
+          l.reported = true;
+          LogLine(role, l.crew + ": run-out done (" + std::to_string(kRunOutM) + " m past the line) at t = " +
+                            std::to_string(l.core->last_state().t) + " s");
+        }
+      } else {
+        l.after_finish += l.batch.size();  // the boat is home: nothing to integrate
+      }
+      l.batch.clear();
+    }
+  }
+  samples_r.reset();  // no callback may touch the lanes from here on
+  for (const auto& l : lanes) PrintCounters(*l);
   std::fflush(stdout);
   return 0;
 }

@@ -25,15 +25,19 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
   std::vector<race::ProcessSpec> specs;
   specs.push_back({"race", common("race"), true});
   if (!s.opponents.empty()) specs.push_back({"opponents", common("opponents"), false});
-  for (const auto& c : s.crews) {
+  auto integrator = [&](const std::string& crews, const std::string& name) {
     auto argv = common("integrator");
-    argv.insert(argv.end(), {"--crew", c.id});
+    argv.insert(argv.end(), {"--crew", crews});
     if (o.app.jitter_delay_s >= 0.0) {
       char jd[32];
       std::snprintf(jd, sizeof jd, "%.17g", o.app.jitter_delay_s);
       argv.insert(argv.end(), {"--jitter-delay", jd});
     }
-    specs.push_back({"integrator/" + c.id, argv, false});
+    specs.push_back({name, argv, false});
+  };
+  if (s.shared_integrator) integrator("all", "integrator");
+  for (const auto& c : s.crews) {
+    if (!s.shared_integrator) integrator(c.id, "integrator/" + c.id);
     for (std::size_t i = 0; i < c.seats.size(); ++i) {
       auto a = common("station");
       a.insert(a.end(), {"--crew", c.id, "--seat", std::to_string(i + 1)});

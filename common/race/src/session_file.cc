@@ -203,10 +203,18 @@ SessionFile ParseSessionText(const std::string& text, const std::string& path) {
     throw Error(StrCat("session file ", path, ", line ", e.mark.line + 1, ": YAML error: ", e.msg));
   }
   if (!root.IsMap()) throw Error(StrCat("session file ", path, ": expected a mapping with 'session', 'crews', 'races'"));
-  c.Keys(root, {"session", "dds", "rates", "crews", "opponents", "races"}, "session");
+  c.Keys(root, {"session", "dds", "rates", "integrators", "crews", "opponents", "races"}, "session");
   SessionFile s;
   s.path = fs::absolute(path).lexically_normal().string();
   s.name = c.Str(root, "session", "session");
+  if (root["integrators"]) {
+    const std::string v = c.Str(root, "integrators", "session");
+    if (v == "shared") {
+      s.shared_integrator = true;
+    } else if (v != "per_crew") {
+      c.Fail(root["integrators"], StrCat("session: integrators: '", v, "' (expected per_crew or shared)"));
+    }
+  }
 
   if (const YAML::Node d = root["dds"]) {
     c.Keys(d, {"vendor", "domain", "network"}, "dds");

@@ -79,14 +79,16 @@ class StationApp : public App {
   StationFaults faults_;
 };
 
+/// The crew boats `crews` (session crew ids; {"all"}: every crew of the session) in
+/// one process and one DDS participant.
 class IntegratorApp : public App {
  public:
-  IntegratorApp(AppOptions o, std::string crew);
+  IntegratorApp(AppOptions o, std::vector<std::string> crews);
   int Run() override;
 
  private:
   AppOptions o_;
-  std::string crew_;
+  std::vector<std::string> crews_;
 };
 
 class OpponentsApp : public App {

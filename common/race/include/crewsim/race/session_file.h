@@ -71,6 +71,9 @@ struct SessionFile {
   int domain = 0;               ///< DDS domain id, 0..232
   std::string network = "loopback";  ///< profile: deploy/network/<vendor>/<network>.xml
   SessionRates rates;
+  /// `integrators: shared`: one integrator process for every crew (`crewsim integrator
+  /// --crew all`); `per_crew` (the default): one process per crew.
+  bool shared_integrator = false;
   std::vector<SessionCrew> crews;
   std::vector<OpponentSpec> opponents;
   std::vector<RaceParams> races;
