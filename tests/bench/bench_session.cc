@@ -85,6 +85,7 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   std::mutex mu;
   std::vector<std::pair<double, std::int64_t>> samples;  // (t, write time) of every seat's sample
   std::vector<std::pair<double, std::int64_t>> states;   // (T, arrival)
+  std::map<long long, std::int64_t> state_write;         // T slot -> the integrator's write time
   auto rs = p.create_reader<msg::RowerSample>([&](const msg::RowerSample& m) {
     std::lock_guard<std::mutex> l(mu);
     samples.emplace_back(m.t, m.header.t_source_ns);
@@ -94,6 +95,7 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
     if (m.t <= 1.0) return;  // held states and the first second (discovery, warm-up)
     std::lock_guard<std::mutex> l(mu);
     states.emplace_back(m.t, now);
+    state_write[std::llround(m.t * 100.0)] = m.header.t_source_ns;
   });
   std::int64_t t_start_ns = 0;
   auto race_r = p.create_reader<msg::RaceState>([&](const msg::RaceState& m) {
@@ -114,11 +116,12 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   // A sample at t first enters the seat's spline on the segment ending at t - h
   // (RecordedSeat::FinalUntil), so the first boat state that includes it is the first
   // with T > t - 2h.
-  std::vector<double> every, completing, age;
+  std::vector<double> every, completing, age, in_integrator, state_hop, skew;
   {
     std::lock_guard<std::mutex> l(mu);
     std::sort(states.begin(), states.end());
     std::map<long long, std::pair<std::int64_t, double>> newest;  // state index -> (latest write, its latency)
+    std::map<long long, std::int64_t> oldest;                     // state index -> earliest write
     for (const auto& [t, w] : samples) {
       if (t <= 1.0) continue;
       const auto it = std::upper_bound(states.begin(), states.end(), std::make_pair(t - 2.0 * h + 1e-9, INT64_MAX));
@@ -127,8 +130,18 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
       every.push_back(ms);
       auto& n = newest[it - states.begin()];
       if (w > n.first) n = {w, ms};
+      auto& o = oldest[it - states.begin()];
+      if (o == 0 || w < o) o = w;
     }
-    for (const auto& [i, n] : newest) completing.push_back(n.second);
+    for (const auto& [i, n] : newest) {
+      completing.push_back(n.second);
+      skew.push_back(static_cast<double>(n.first - oldest[i]) * 1e-6);
+      const auto& st = states[static_cast<std::size_t>(i)];
+      const auto sw = state_write.find(std::llround(st.first * 100.0));
+      if (sw == state_write.end()) continue;
+      in_integrator.push_back(static_cast<double>(sw->second - n.first) * 1e-6);
+      state_hop.push_back(static_cast<double>(st.second - sw->second) * 1e-6);
+    }
     if (t_start_ns != 0) {
       for (const auto& [T, arrival] : states) {
         age.push_back((static_cast<double>(arrival) - (static_cast<double>(t_start_ns) + T * 1e9)) * 1e-6);
@@ -137,10 +150,14 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   }
   std::printf("latency %-10s 8+ stations %5.0f Hz, boat state 100 Hz, jitter delay %2.0f ms: %zu states, %zu samples; "
               "sample->state every sample p50 %.3f p99 %.3f max %.3f ms; completing sample p50 %.3f p99 %.3f ms; "
-              "state age p50 %.2f p99 %.2f ms; rower samples lost %llu\n",
+              "state age p50 %.2f p99 %.2f ms; rower samples lost %llu\n"
+              "        parts: seat skew (first to last sample write of a state) p50 %.3f p99 %.3f ms; completing "
+              "sample write -> state write p50 %.3f p99 %.3f ms; state write -> display p50 %.3f p99 %.3f ms\n",
               std::string(transport::VendorName(vendor)).c_str(), rate, jitter * 1e3, states.size(), every.size(),
               Pct(every, 0.5), Pct(every, 0.99), Pct(every, 1.0), Pct(completing, 0.5), Pct(completing, 0.99),
-              Pct(age, 0.5), Pct(age, 0.99), static_cast<unsigned long long>(rs->status().lost));
+              Pct(age, 0.5), Pct(age, 0.99), static_cast<unsigned long long>(rs->status().lost), Pct(skew, 0.5),
+              Pct(skew, 0.99), Pct(in_integrator, 0.5), Pct(in_integrator, 0.99), Pct(state_hop, 0.5),
+              Pct(state_hop, 0.99));
   std::fflush(stdout);
   std::filesystem::remove_all(dir);
 }

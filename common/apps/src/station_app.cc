@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "app_util.h"
 #include "line_seat.h"
@@ -96,19 +97,33 @@ int StationApp::Run() {
       LogLine(role, "fault injection: sent 3 garbage samples at t = " + std::to_string(out.t));
     }
   };
-  // Wake just after each sample's slot on the wall clock.
-  std::int64_t k = static_cast<std::int64_t>(std::floor(std::max(0.0, clock.Now()) * rate));
+  // A rig file or a synthetic rower knows its sample at t_k ahead: compute it a little
+  // before the slot and write it at the slot, as an acquisition that delivers each
+  // sample at its instant (the samples of all seats then leave together, not one
+  // computation after another on a shared machine). A live line rig: samples are due
+  // on arrival, polled every ms.
+  constexpr std::int64_t kLeadNs = 2'000'000;
+  std::vector<session::RowerSampleOut> due;
+  auto collect = [&](const session::RowerSampleOut& out) { due.push_back(out); };
+  std::int64_t k = static_cast<std::int64_t>(std::floor(std::max(0.0, clock.Now()) * rate)) + 1;
   while (!stopping()) {
-    if (line != nullptr) line->Pump(0);
-    core.SetBoatSpeed(boat_speed.load());
-    core.Poll(clock.Now(), emit);
-    if (core.finished()) break;
-    ++k;
     if (line != nullptr) {
-      line->Pump(1);  // a live rig: poll its input every ms, samples are due on arrival
+      line->Pump(0);
+      core.SetBoatSpeed(boat_speed.load());
+      core.Poll(clock.Now(), emit);
+      if (core.finished()) break;
+      line->Pump(1);
       continue;
     }
-    SleepUntilNs(clock.WallNs(static_cast<double>(k) / rate) + 100000, this);
+    const double t_k = static_cast<double>(k) / rate;
+    SleepUntilNs(clock.WallNs(t_k) - kLeadNs, this);
+    core.SetBoatSpeed(boat_speed.load());
+    core.Poll(t_k, collect);
+    SleepUntilNs(clock.WallNs(t_k), this);
+    for (const auto& out : due) emit(out);
+    due.clear();
+    if (core.finished()) break;
+    ++k;
   }
   const auto& c = core.counters();
   std::printf("counters: station %s/%d emitted=%llu withheld=%llu rejected=%llu decimated=%llu line_before_start=%llu "
