@@ -63,6 +63,8 @@ double Pct(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
 }
 
+int g_realtime = 0;  // --realtime P: SCHED_FIFO for the session's processes and this display
+
 void Latency(transport::Vendor vendor, double rate, int domain, double seconds) {
   const double jitter = rate >= 500 ? 0.01 : 0.03;
   const double h = 1.0 / rate;
@@ -106,6 +108,7 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   lo.app.session_path = path.string();
   lo.app.vendor = vendor;
   lo.app.jitter_delay_s = jitter;
+  lo.app.realtime_priority = g_realtime;
   lo.exe = CREWSIM_EXE;
   auto specs = apps::BuildLaunchSpecs(s, lo);
   race::LauncherOptions opt;
@@ -301,6 +304,7 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
   launcher.Start(specs);
   std::atomic<bool> done{false};
   double cpu_integrator = 0.0, cpu_opponents = 0.0, cpu_window = 0.0;
+  double feeder_late_ms = 0.0;  // the stations' (this process's) largest write after a slot
   std::thread feeder([&] {
     // Wait for the starts, then publish every station's sample at each 10 ms slot.
     std::int64_t t0 = 0;
@@ -315,9 +319,12 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
     const double cpu_from_o = ProcessCpuSeconds({"opponents", path.string()});
     const std::int64_t wall_from = transport::NowNs();
     bool sampled = false;
+    // As `crewsim station` does: compute each sample ahead, write it at its slot.
+    std::vector<std::pair<std::int64_t, msg::RowerSample>> due;
     for (long long k = 0; !done; ++k) {
-      const std::int64_t slot = t0 + k * 10'000'000;
-      std::this_thread::sleep_for(std::chrono::nanoseconds(std::max<std::int64_t>(0, slot + 100'000 - transport::NowNs())));
+      const std::int64_t tick = t0 + k * 10'000'000;
+      std::this_thread::sleep_for(std::chrono::nanoseconds(std::max<std::int64_t>(0, tick - transport::NowNs())));
+      due.clear();
       for (auto& st : stations) {
         std::int64_t ts;
         double v;
@@ -326,10 +333,19 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
           ts = t_start[st.race];
           v = speed[st.boat];
         }
-        const double now = static_cast<double>(transport::NowNs() - ts) * 1e-9;
-        if (now < 0.0) continue;
+        // The station's next slot on its race clock, at least 4 ms ahead.
+        const double t_k = std::ceil((static_cast<double>(tick + 4'000'000 - ts) * 1e-9) * 100.0 - 1e-6) / 100.0;
+        if (t_k < 0.0) continue;
         st.core->SetBoatSpeed(v);
-        st.core->Poll(now, [&](const session::RowerSampleOut& o) { writer->write(apps::ToMsg(o, st.boat)); });
+        const std::int64_t wall = ts + static_cast<std::int64_t>(std::llround(t_k * 1e9));
+        st.core->Poll(t_k, [&](const session::RowerSampleOut& o) { due.emplace_back(wall, apps::ToMsg(o, st.boat)); });
+      }
+      std::stable_sort(due.begin(), due.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& [wall, m] : due) {
+        const std::int64_t wait = wall - transport::NowNs();
+        if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
+        writer->write(m);
+        feeder_late_ms = std::max(feeder_late_ms, static_cast<double>(transport::NowNs() - wall) * 1e-6);
       }
       if (!sampled && static_cast<double>(k) * 0.01 >= seconds - 2.0) {
         sampled = true;
@@ -374,11 +390,11 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
   std::printf("capacity over DDS %-10s %d 8+ crews in one integrator process + %d pace + %d model 8+ opponents in "
               "one opponents process, %zu races, %zu station samples/s: crew boat state age p50 %.2f p99 %.2f max "
               "%.2f ms; slowest crew %.1f states/s, largest gap %.0f ms; samples accepted %lld, late %lld; CPU over %.1f s: integrator "
-              "%.0f %%, opponents %.0f %% of one core\n",
+              "%.0f %%, opponents %.0f %% of one core; stations' latest write %.2f ms after its slot\n",
               std::string(transport::VendorName(vendor)).c_str(), crews, pace, models, s.races.size(),
               stations.size() * 100, Pct(all, 0.5), Pct(all, 0.99), Pct(all, 1.0), worst_rate, worst_gap * 1e3, accepted, late,
               cpu_window, cpu_window > 0 ? 100.0 * cpu_integrator / cpu_window : 0.0,
-              cpu_window > 0 ? 100.0 * cpu_opponents / cpu_window : 0.0);
+              cpu_window > 0 ? 100.0 * cpu_opponents / cpu_window : 0.0, feeder_late_ms);
   std::fflush(stdout);
   std::filesystem::remove_all(dir);
 }
@@ -446,19 +462,29 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--crews") && i + 1 < argc) crews = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--pace") && i + 1 < argc) pace = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--models") && i + 1 < argc) models = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--realtime") && i + 1 < argc) g_realtime = std::atoi(argv[++i]);
     else {
       std::printf(
           "usage: bench_session [--latency] [--capacity] [--capacity-dds] [--seconds S]\n"
-          "                     [--crews N] [--pace N] [--models N]\n"
+          "                     [--crews N] [--pace N] [--models N] [--realtime P]\n"
           "  --latency       8+ session per vendor at 100 Hz and 1 kHz: sample -> boat state latency\n"
           "  --capacity      crews and opponents one process advances, no DDS\n"
           "  --capacity-dds  N 8+ crews in one integrator process + opponents over DDS, per vendor\n"
           "                  (default 16 crews, 32 pace boats, 32 model 8+ crews)\n"
+          "  --realtime P    latency: the session's processes and this display under SCHED_FIFO P\n"
           "  none given: --latency --capacity --capacity-dds; --seconds: session length (20)\n");
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
   if (!lat && !cap && !cap_dds) lat = cap = cap_dds = true;
+  if (g_realtime > 0) {
+    std::string why;
+    if (!apps::SetRealtimePriority(g_realtime, &why)) {
+      std::fprintf(stderr, "bench_session: --realtime %d refused (%s)\n", g_realtime, why.c_str());
+      return 1;
+    }
+    std::printf("SCHED_FIFO priority %d for the session processes and this display\n", g_realtime);
+  }
   if (lat) {
     int domain = 224;
     for (auto v : transport::AvailableVendors()) {

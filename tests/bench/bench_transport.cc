@@ -44,6 +44,7 @@ struct Options {
   std::string pair;          // "W:R" runs only that writer:reader pair (e.g. fastdds:fastdds)
   int writers = 1;           // writer participants in the throughput phase
   double rate = 0.0;         // offered samples/s in all (0: a KEEP_ALL burst, as fast as it goes)
+  int instances = 8;         // (boat, seat) instances per writer, a multiple of 8
 };
 
 constexpr const char* kUsage =
@@ -58,7 +59,9 @@ constexpr const char* kUsage =
     "                       stations into one integrator (default 1)\n"
     "  --rate R             offered samples/s in all, paced per 1 ms, with the deployed\n"
     "                       rower_sample QoS (KEEP_LAST 64: a slow reader shows as lost);\n"
-    "                       0 (default): a reliable KEEP_ALL burst as fast as it goes\n";
+    "                       0 (default): a reliable KEEP_ALL burst as fast as it goes\n"
+    "  --instances N        (boat, seat) instances per writer, multiple of 8 (default 8;\n"
+    "                       512 at 51 200/s is 512 stations at 100 Hz)\n";
 
 ParticipantConfig Config(Vendor v, int domain, const char* name) {
   ParticipantConfig c;
@@ -191,7 +194,8 @@ void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& 
           due += per_ms;
           const uint64_t until = o.rate > 0.0 ? static_cast<uint64_t>(due) : n + 1;
           for (; n < until; ++n) {
-            ts.boat_id = static_cast<uint32_t>(1 + w);
+            // Instances (boat, seat) in turn: 8 seats x instances / 8 boats per writer.
+            ts.boat_id = static_cast<uint32_t>(1 + w * 1000 + (n / 8) % static_cast<uint64_t>(o.instances / 8));
             ts.seat = static_cast<uint8_t>(1 + n % 8);
             ts.header.t_source_ns = 0;
             writers[static_cast<size_t>(w)]->write(ts);
@@ -244,6 +248,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--pair")) o.pair = argv[i + 1];
     else if (!std::strcmp(argv[i], "--writers")) o.writers = std::max(1, std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--rate")) o.rate = std::max(0.0, std::atof(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--instances")) o.instances = std::max(8, std::atoi(argv[i + 1]) / 8 * 8);
     else {
       std::fprintf(stderr, "bench_transport: unknown option '%s'\n%s", argv[i], kUsage);
       return 2;

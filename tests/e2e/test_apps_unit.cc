@@ -1,6 +1,8 @@
 // Unit tests of crewsim::apps without DDS traffic: message conversion round
 // trips, the process list of `crewsim launch`, AppOptions bounds, and the
 // subcommands' exit codes for usage and file errors.
+#include <sched.h>
+
 #include <limits>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -228,6 +230,43 @@ TEST(AppsCommands, ExitCodes) {
   EXPECT_EQ(Exit("station --session x.yaml"), 2);     // no --crew
   EXPECT_EQ(Exit("integrator --session /nonexistent.yaml --crew a"), 1);
   EXPECT_EQ(Exit("launch x.yaml --speed 50"), 1);     // out of range
+  EXPECT_EQ(Exit("station --session x.yaml --crew a --seat 1 --realtime 150"), 2);  // not a priority
+  EXPECT_EQ(Exit("launch x.yaml --realtime 2.5"), 2);
+  EXPECT_EQ(Exit("integrator --session x.yaml --crew a,,b"), 2);  // empty crew id
+  EXPECT_EQ(Exit("integrator --session x.yaml --crew all,b"), 2);
+}
+
+TEST(AppsLaunch, RealtimePriorityGoesToEveryProcess) {
+  const auto s = Session();
+  LaunchOptions lo;
+  lo.app.session_path = s.path;
+  lo.app.realtime_priority = 20;
+  lo.exe = "/bin/crewsim";
+  for (const auto& sp : BuildLaunchSpecs(s, lo)) {
+    const auto it = std::find(sp.argv.begin(), sp.argv.end(), "--realtime");
+    ASSERT_NE(it, sp.argv.end()) << sp.name;
+    EXPECT_EQ(*(it + 1), "20") << sp.name;
+  }
+  lo.app.realtime_priority = 0;
+  for (const auto& sp : BuildLaunchSpecs(s, lo)) {
+    EXPECT_EQ(std::find(sp.argv.begin(), sp.argv.end(), "--realtime"), sp.argv.end()) << sp.name;
+  }
+}
+
+TEST(AppsRealtime, SchedFifoIsSetAndUndone) {
+  std::string why;
+  if (!SetRealtimePriority(5, &why)) {
+    std::printf("SKIPPED: SCHED_FIFO refused here (%s); the refusal path is what ran\n", why.c_str());
+    EXPECT_FALSE(why.empty());
+    GTEST_SKIP() << "SCHED_FIFO not permitted: " << why;
+  }
+  EXPECT_EQ(sched_getscheduler(0), SCHED_FIFO);
+  sched_param sp{};
+  ASSERT_EQ(sched_getparam(0, &sp), 0);
+  EXPECT_EQ(sp.sched_priority, 5);
+  ASSERT_TRUE(SetRealtimePriority(0, &why)) << why;
+  EXPECT_EQ(sched_getscheduler(0), SCHED_OTHER);
+  EXPECT_THROW(SetRealtimePriority(100, &why), Error);
 }
 
 }  // namespace

@@ -1,3 +1,7 @@
+#include <sched.h>
+
+#include <cerrno>
+#include <cstring>
 #include "app_util.h"
 
 #include <algorithm>
@@ -14,6 +18,18 @@ void AppOptions::validate() const {
   util::RequireInRange("AppOptions", "speed", speed, 0.1, 20.0);
   if (jitter_delay_s >= 0.0) util::RequireInRange("AppOptions", "jitter_delay_s", jitter_delay_s, 0.005, 0.5);
   CREWSIM_THROW_UNLESS(domain >= -1 && domain <= 230, "AppOptions.domain: ", domain, " is outside [0, 230]");
+  CREWSIM_THROW_UNLESS(realtime_priority >= 0 && realtime_priority <= 99, "AppOptions.realtime_priority: ",
+                       realtime_priority, " is outside [1, 99] (0: off)");
+}
+
+bool SetRealtimePriority(int priority, std::string* why) {
+  CREWSIM_THROW_UNLESS(priority >= 0 && priority <= 99, "SetRealtimePriority: priority ", priority,
+                       " is outside [1, 99] (0: normal scheduling)");
+  sched_param sp{};
+  sp.sched_priority = priority;
+  if (::sched_setscheduler(0, priority > 0 ? SCHED_FIFO : SCHED_OTHER, &sp) == 0) return true;
+  if (why != nullptr) *why = std::strerror(errno);
+  return false;
 }
 
 transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, const AppOptions& o,

@@ -1,6 +1,7 @@
 // The crewsim subcommands station, integrator, opponents, race, launch (commands.h).
 #include "crewsim/apps/commands.h"
 
+#include <cmath>
 #include <unistd.h>
 
 #include <atomic>
@@ -84,10 +85,15 @@ AppOptions Common(const Parsed& p) {
   }
   o.domain = static_cast<int>(Number(p, "domain", -1));
   o.speed = Number(p, "speed", 1.0);
+  const double rt = Number(p, "realtime", 0.0);
+  if (rt != std::floor(rt) || rt < 0.0 || rt > 99.0) {
+    throw Usage("--realtime: '" + Str(p, "realtime") + "': a SCHED_FIFO priority 1..99 (0: off)");
+  }
+  o.realtime_priority = static_cast<int>(rt);
   return o;
 }
 
-const std::set<std::string> kCommonFlags{"session", "dds", "domain", "speed"};
+const std::set<std::string> kCommonFlags{"session", "dds", "domain", "speed", "realtime"};
 std::set<std::string> With(std::initializer_list<std::string> extra) {
   std::set<std::string> s = kCommonFlags;
   s.insert(extra);
@@ -99,7 +105,14 @@ extern "C" void OnSignal(int) {
   if (App* a = g_app.load()) a->Stop();
 }
 
-int RunApp(App& app) {
+int RunApp(App& app, const char* cmd, const AppOptions& o) {
+  if (o.realtime_priority > 0) {
+    std::string why;
+    if (!SetRealtimePriority(o.realtime_priority, &why)) {
+      std::fprintf(stderr, "crewsim %s: warning: --realtime %d: SCHED_FIFO refused (%s): running at normal priority\n",
+                   cmd, o.realtime_priority, why.c_str());
+    }
+  }
   g_app.store(&app);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
@@ -131,7 +144,9 @@ constexpr const char* kCommonHelp =
     "  --session FILE  the session file (deploy/sessions/*.yaml)\n"
     "  --dds V         fastdds | cyclonedds (overrides the file's dds.vendor)\n"
     "  --domain N      DDS domain id (overrides dds.domain)\n"
-    "  --speed X       session seconds per wall second, 0.1..20 (default 1)\n";
+    "  --speed X       session seconds per wall second, 0.1..20 (default 1)\n"
+    "  --realtime P    run under SCHED_FIFO priority P, 1..99 (needs CAP_SYS_NICE or an\n"
+    "                  rtprio limit; refused: a warning, normal priority)\n";
 
 }  // namespace
 
@@ -152,7 +167,7 @@ int RunStationCommand(int argc, char** argv) {
                  f.silent_for = Number(p, "silent-for", 0.0);
                  f.garbage_at = Number(p, "garbage-at", -1.0);
                  StationApp app(o, Str(p, "crew"), static_cast<int>(Number(p, "seat", 1)), f);
-                 return RunApp(app);
+                 return RunApp(app, "station", o);
                });
 }
 
@@ -183,7 +198,7 @@ int RunIntegratorCommand(int argc, char** argv) {
       }
     }
     IntegratorApp app(o, crews);
-    return RunApp(app);
+    return RunApp(app, "integrator", o);
   });
 }
 
@@ -193,8 +208,9 @@ int RunOpponentsCommand(int argc, char** argv) {
                                        "  rows the session's virtual opponents (all, or --id)\n") +
                                    kCommonHelp;
   return Guard("opponents", usage.c_str(), argc, argv, With({"id"}), [&](const Parsed& p) {
-    OpponentsApp app(Common(p), Str(p, "id"));
-    return RunApp(app);
+    const AppOptions o = Common(p);
+    OpponentsApp app(o, Str(p, "id"));
+    return RunApp(app, "opponents", o);
   });
 }
 
@@ -204,15 +220,16 @@ int RunRaceCommand(int argc, char** argv) {
                                        "  race control for every race of the session; prints the results\n") +
                                    kCommonHelp;
   return Guard("race", usage.c_str(), argc, argv, kCommonFlags, [&](const Parsed& p) {
-    RaceApp app(Common(p));
-    return RunApp(app);
+    const AppOptions o = Common(p);
+    RaceApp app(o);
+    return RunApp(app, "race", o);
   });
 }
 
 int RunLaunchCommand(int argc, char** argv) {
   static const std::string usage =
       std::string("usage: crewsim launch FILE [--dds fastdds|cyclonedds] [--domain N] [--speed X]\n"
-                  "                      [--jitter-delay S]\n"
+                  "                      [--jitter-delay S] [--realtime P]\n"
                   "  starts every process of a session here, shows their status, stops them all\n"
                   "  on Ctrl-C or when the race ends\n");
   return Guard("launch", usage.c_str(), argc, argv, With({"jitter-delay"}), [&](const Parsed& p) {

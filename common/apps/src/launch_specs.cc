@@ -16,6 +16,10 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
       argv.push_back("--domain");
       argv.push_back(std::to_string(o.app.domain));
     }
+    if (o.app.realtime_priority > 0) {
+      argv.push_back("--realtime");
+      argv.push_back(std::to_string(o.app.realtime_priority));
+    }
     char speed[32];
     std::snprintf(speed, sizeof speed, "%.17g", o.app.speed);
     argv.push_back("--speed");

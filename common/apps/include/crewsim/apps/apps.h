@@ -41,8 +41,16 @@ struct AppOptions {
   /// [0.005, 0.5]); < 0 keeps its default (30 ms). A loaded host that starves a station for
   /// longer than this shows it as late_dropped samples.
   double jitter_delay_s = -1.0;
+  /// --realtime PRIO: run under SCHED_FIFO at this priority, [1, 99] (0: normal
+  /// scheduling). Set before the DDS participant exists, so its threads inherit it.
+  int realtime_priority = 0;
   void validate() const;
 };
+
+/// Puts the calling thread (and the threads it creates from now on) under SCHED_FIFO at
+/// `priority` [1, 99]; 0 returns to normal scheduling. False when the system refuses
+/// (no CAP_SYS_NICE, no rtprio limit), with the reason in `why`.
+bool SetRealtimePriority(int priority, std::string* why);
 
 /// The participant of an app: the session's vendor, domain, network, with overrides.
 transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, const AppOptions& o,
