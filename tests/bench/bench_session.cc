@@ -63,7 +63,8 @@ double Pct(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
 }
 
-int g_realtime = 0;  // --realtime P: SCHED_FIFO for the session's processes and this display
+int g_realtime = 0;     // --realtime P: SCHED_FIFO for the session's processes and this display
+double g_jitter = -1.0;  // --jitter-delay S for --capacity-dds (< 0: the integrator's default, 30 ms)
 
 void Latency(transport::Vendor vendor, double rate, int domain, double seconds) {
   const double jitter = rate >= 500 ? 0.01 : 0.03;
@@ -239,7 +240,10 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
   pc.domain_id = domain;
   pc.name = "bench-stations";
   transport::Participant p(pc);
-  auto writer = p.create_writer<msg::RowerSample>();
+  // One writer per crew, as a rig PC per crew would have (a writer per station is what
+  // `crewsim station` runs; one writer for every seat stalled Fast DDS for up to 1.7 s).
+  std::map<std::uint32_t, std::unique_ptr<transport::Writer<msg::RowerSample>>> writers;
+  for (const auto& c : s.crews) writers[apps::BoatNumber(s, c.id)] = p.create_writer<msg::RowerSample>();
   std::mutex mu;
   std::map<std::uint32_t, std::vector<std::pair<double, double>>> ages;  // boat -> (T, state age ms)
   std::map<std::uint32_t, double> speed;
@@ -287,6 +291,7 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
   apps::LaunchOptions lo;
   lo.app.session_path = path.string();
   lo.app.vendor = vendor;
+  lo.app.jitter_delay_s = g_jitter;
   lo.exe = CREWSIM_EXE;
   std::vector<race::ProcessSpec> specs;
   for (auto& sp : apps::BuildLaunchSpecs(s, lo)) {
@@ -320,7 +325,7 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
     const std::int64_t wall_from = transport::NowNs();
     bool sampled = false;
     // As `crewsim station` does: compute each sample ahead, write it at its slot.
-    std::vector<std::pair<std::int64_t, msg::RowerSample>> due;
+    std::vector<std::pair<std::int64_t, msg::RowerSample>> due;  // (slot wall time, sample)
     for (long long k = 0; !done; ++k) {
       const std::int64_t tick = t0 + k * 10'000'000;
       std::this_thread::sleep_for(std::chrono::nanoseconds(std::max<std::int64_t>(0, tick - transport::NowNs())));
@@ -344,7 +349,7 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
       for (const auto& [wall, m] : due) {
         const std::int64_t wait = wall - transport::NowNs();
         if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
-        writer->write(m);
+        writers[m.boat_id]->write(m);
         feeder_late_ms = std::max(feeder_late_ms, static_cast<double>(transport::NowNs() - wall) * 1e-6);
       }
       if (!sampled && static_cast<double>(k) * 0.01 >= seconds - 2.0) {
@@ -390,11 +395,12 @@ void CapacityDds(transport::Vendor vendor, int crews, int pace, int models, int 
   std::printf("capacity over DDS %-10s %d 8+ crews in one integrator process + %d pace + %d model 8+ opponents in "
               "one opponents process, %zu races, %zu station samples/s: crew boat state age p50 %.2f p99 %.2f max "
               "%.2f ms; slowest crew %.1f states/s, largest gap %.0f ms; samples accepted %lld, late %lld; CPU over %.1f s: integrator "
-              "%.0f %%, opponents %.0f %% of one core; stations' latest write %.2f ms after its slot\n",
+              "%.0f %%, opponents %.0f %% of one core; stations' latest write %.2f ms after its slot; jitter delay %.0f ms\n",
               std::string(transport::VendorName(vendor)).c_str(), crews, pace, models, s.races.size(),
               stations.size() * 100, Pct(all, 0.5), Pct(all, 0.99), Pct(all, 1.0), worst_rate, worst_gap * 1e3, accepted, late,
               cpu_window, cpu_window > 0 ? 100.0 * cpu_integrator / cpu_window : 0.0,
-              cpu_window > 0 ? 100.0 * cpu_opponents / cpu_window : 0.0, feeder_late_ms);
+              cpu_window > 0 ? 100.0 * cpu_opponents / cpu_window : 0.0, feeder_late_ms,
+              (g_jitter > 0 ? g_jitter : 0.03) * 1e3);
   std::fflush(stdout);
   std::filesystem::remove_all(dir);
 }
@@ -463,6 +469,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--pace") && i + 1 < argc) pace = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--models") && i + 1 < argc) models = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--realtime") && i + 1 < argc) g_realtime = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--jitter-delay") && i + 1 < argc) g_jitter = std::atof(argv[++i]);
     else {
       std::printf(
           "usage: bench_session [--latency] [--capacity] [--capacity-dds] [--seconds S]\n"
@@ -472,6 +479,7 @@ int main(int argc, char** argv) {
           "  --capacity-dds  N 8+ crews in one integrator process + opponents over DDS, per vendor\n"
           "                  (default 16 crews, 32 pace boats, 32 model 8+ crews)\n"
           "  --realtime P    latency: the session's processes and this display under SCHED_FIFO P\n"
+          "  --jitter-delay S  capacity-dds: the integrator's jitter delay (default 0.03 s)\n"
           "  none given: --latency --capacity --capacity-dds; --seconds: session length (20)\n");
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
