@@ -1,12 +1,12 @@
-#include <sched.h>
-
-#include <cerrno>
-#include <cstring>
 #include "app_util.h"
 
+#include <sched.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "crewsim/util/check.h"
