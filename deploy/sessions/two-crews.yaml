@@ -5,6 +5,7 @@ dds:
   vendor: fastdds
   domain: 44
   network: loopback
+integrators: shared          # one integrator process rows both boats (per_crew: one each)
 crews:
   - id: double
     boat: 2x

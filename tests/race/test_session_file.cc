@@ -70,6 +70,8 @@ TEST(SessionFile, OtherExamplesLoad) {
   EXPECT_NE(e.opponents[0].ghost_file.find("deploy/sessions/ghosts/eight.csv"), std::string::npos);
   const SessionFile t = LoadSessionFile(SessionsDir() + "two-crews.yaml");
   EXPECT_EQ(t.crews.size(), 2u);
+  EXPECT_TRUE(t.shared_integrator);
+  EXPECT_FALSE(e.shared_integrator);
   EXPECT_EQ(t.crews[1].seats[0].input, SeatInput::kRig);
   EXPECT_EQ(t.opponents[0].pace.profile.size(), 2u);
   EXPECT_EQ(t.races[0].lanes.size(), 3u);
