@@ -265,6 +265,10 @@ int main(int argc, char** argv) {
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     int d = o.domain;
     const std::vector<Vendor> vendors = AvailableVendors();
+    // Bounded even if a vendor's internals hang (a 2-writer KEEP_ALL Fast DDS run once spun
+    // in its heartbeat thread for minutes): SIGALRM ends the process.
+    const double per_pair = 60.0 + 2.0 * (o.seconds + 1e-3 * (kWarmup + o.latency_samples));
+    ::alarm(static_cast<unsigned>(per_pair * static_cast<double>(vendors.size() * vendors.size())));
     for (Vendor wv : vendors) {
       for (Vendor rv : vendors) {
         const std::string name = std::string(VendorName(wv)) + ":" + std::string(VendorName(rv));
