@@ -69,6 +69,17 @@ TEST(IntegratorFaults, LateJoiningSeat) {
   EXPECT_GE(seat2, 3);
 }
 
+TEST(IntegratorFaults, EverySeatsClaimIsLogged) {
+  Harness h(physics::BoatClass::k4x);
+  for (int seat = 1; seat <= 4; ++seat) h.AddSyntheticStation(seat, 10 + seat);
+  ASSERT_TRUE(h.RunUntil(1.0));
+  // Rate-limited per seat, not per kind: four claims in the same instant are four lines.
+  for (int seat = 1; seat <= 4; ++seat) {
+    EXPECT_TRUE(h.LogHas("seat " + std::to_string(seat) + " claimed by station " + std::to_string(10 + seat)))
+        << "seat " << seat;
+  }
+}
+
 TEST(IntegratorFaults, DuplicateStationRejectedThenTakesOverWhenOwnerSilent) {
   session::IntegratorOptions opt;
   opt.claim_release_s = 1.0;

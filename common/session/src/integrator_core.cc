@@ -13,7 +13,12 @@ namespace {
 using util::StrCat;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // One rate limit per kind of message (invalid: one per fault, presence: one per seat).
-enum LogKey { kLogCrew = 0, kLogSeat, kLogDuplicate, kLogLate, kLogOars, kLogAhead, kLogClaim, kLogInvalid, kLogPresence = kLogInvalid + 4 };
+// Presence and claims are rate-limited per seat (index added to the key), the rest per kind.
+enum LogKey {
+  kLogCrew = 0, kLogSeat, kLogDuplicate, kLogLate, kLogOars, kLogAhead, kLogInvalid,
+  kLogPresence = kLogInvalid + 4, kLogClaim = kLogPresence + kMaxSeats, kLogKeysEnd = kLogClaim + kMaxSeats
+};
+static_assert(kLogKeysEnd <= RateLimitedLog::kKeys, "RateLimitedLog has too few keys");
 constexpr std::size_t kEventHistory = 32;
 
 void Remember(std::deque<double>* h, double t) {
@@ -125,13 +130,13 @@ SampleVerdict IntegratorCore::OnRowerSample(const RowerSampleOut& s) {
   // Seat claim: first station heard owns the seat until silent for claim_release_s.
   if (seat.owner == 0) {
     seat.owner = s.station_id;
-    log_.Log(kLogClaim, now_, [&] {
+    log_.Log(kLogClaim + s.seat - 1, now_, [&] {
       return StrCat("integrator ", opt_.crew, ": seat ", s.seat, " claimed by station ", s.station_id);
     });
   } else if (seat.owner != s.station_id) {
     if (now_ - seat.owner_heard > opt_.claim_release_s) {
       ++counters_.seat_takeovers;
-      log_.Log(kLogClaim, now_, [&] {
+      log_.Log(kLogClaim + s.seat - 1, now_, [&] {
         return StrCat("integrator ", opt_.crew, ": seat ", s.seat, " taken over by station ", s.station_id,
                       " (station ", seat.owner, " silent for ", now_ - seat.owner_heard, " s)");
       });
