@@ -4,7 +4,7 @@
 //   StationApp     one per rig: a StationCore (synthetic rower or rig-file
 //                  replay) publishing RowerSample for its crew and seat at
 //                  rates.seat_sample_hz, on the race clock.
-//   IntegratorApp  one per crew boat: RowerSample -> IntegratorCore ->
+//   IntegratorApp  one or more crew boats: RowerSample -> IntegratorCore ->
 //                  BoatState (rates.boat_state_hz), SeatLoads, StrokeMetrics.
 //                  Held at the start line (distance 0) until the start.
 //   OpponentsApp   every virtual opponent of the session (or one): BoatState
@@ -124,7 +124,8 @@ struct LaunchOptions {
   AppOptions app;
   std::string exe;  ///< the crewsim executable the children run (absolute path)
 };
-/// race (terminal), opponents (if any), one integrator per crew, one station
+/// race (terminal), opponents (if any), one integrator per crew (or one for all:
+/// SessionFile::shared_integrator), one station
 /// per seat; each `exe <role> --session FILE [--dds V] [--domain N] --speed S ...`.
 std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, const LaunchOptions& o);
 
