@@ -34,6 +34,17 @@ topics:
     deadline: 0.1
     liveliness: automatic
     lease_duration: 1.0
+  boat_feedback:           # BoatState again, for the synthetic stations (they row on the boat
+                           # speed); its own topic so that boat_state fans out to the race
+                           # service and displays only; the newest value is all that matters
+    reliability: best_effort
+    durability: volatile
+    history: keep_last
+    depth: 1
+    max_samples: 100000
+    deadline: infinite
+    liveliness: automatic
+    lease_duration: infinite
   seat_loads:              # per seat, derived by the simulator
     reliability: reliable
     durability: volatile

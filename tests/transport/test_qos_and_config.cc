@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "crewsim/msg/types.h"
+#include "crewsim/transport/cli_commands.h"
 #include "crewsim/transport/participant_config.h"
 #include "crewsim/transport/qos.h"
 #include "crewsim/transport/status.h"
@@ -31,7 +32,12 @@ TEST(QosFile, DeployFileDeclaresEveryTopicType) {
   for (msg::TypeId id : msg::AllTypeIds()) {
     EXPECT_TRUE(cat.has(msg::GetTypeInfo(id).default_topic)) << msg::GetTypeInfo(id).default_topic;
   }
-  EXPECT_EQ(cat.topics().size(), msg::AllTypeIds().size());
+  // And nothing else: every topic in the file is one `crewsim topics` lists and echoes.
+  const auto all = AllTopics();
+  EXPECT_EQ(cat.topics().size(), all.size());
+  for (const auto& [name, id] : all) EXPECT_TRUE(cat.has(name)) << name;
+  EXPECT_EQ(cat.at("boat_feedback").reliability, Qos::Reliability::kBestEffort);
+  EXPECT_EQ(cat.at("boat_feedback").depth, 1);
 }
 
 TEST(QosFile, IssueRequirements) {

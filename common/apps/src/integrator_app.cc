@@ -76,6 +76,7 @@ int IntegratorApp::Run() {
 
   transport::Participant p(MakeParticipantConfig(s, o_, name));
   auto state_w = p.create_writer<msg::BoatState>();
+  auto feedback_w = p.create_writer<msg::BoatState>("boat_feedback");  // for synthetic stations
   auto loads_w = p.create_writer<msg::SeatLoads>();
   auto stroke_w = p.create_writer<msg::StrokeMetrics>();
 
@@ -101,7 +102,12 @@ int IntegratorApp::Run() {
     if (o_.jitter_delay_s >= 0.0) io.jitter_delay_s = o_.jitter_delay_s;
     session::IntegratorSinks sinks;
     const std::uint32_t boat = l.boat;
-    sinks.boat_state = [&state_w, boat](const session::BoatStateOut& b) { state_w->write(ToMsg(b, boat)); };
+    // Displays and race control first; then the stations' copy (deploy/qos/topics.yaml).
+    sinks.boat_state = [&state_w, &feedback_w, boat](const session::BoatStateOut& b) {
+      const msg::BoatState m = ToMsg(b, boat);
+      state_w->write(m);
+      feedback_w->write(m);
+    };
     sinks.seat_loads = [&loads_w, boat](const session::SeatLoadsOut& x) { loads_w->write(ToMsg(x, boat)); };
     sinks.stroke_metrics = [&stroke_w, boat](const session::StrokeMetricsOut& m) { stroke_w->write(ToMsg(m, boat)); };
     l.core = std::make_unique<session::IntegratorCore>(crew->crew, io, sinks,

@@ -56,9 +56,16 @@ int StationApp::Run() {
   transport::Participant p(MakeParticipantConfig(s, o_, "station-" + crew_ + "-" + std::to_string(seat_)));
   auto writer = p.create_writer<msg::RowerSample>();
   std::atomic<double> boat_speed{0.0};
-  auto speed_reader = p.create_reader<msg::BoatState>([&](const msg::BoatState& b) {
-    if (b.boat_id == boat) boat_speed.store(b.speed);
-  });
+  // Only a synthetic rower rows on the boat speed (blade slip); rig files and live rigs
+  // do not need it, and every reader of the feedback costs the integrator one copy.
+  std::unique_ptr<transport::Reader<msg::BoatState>> speed_reader;
+  if (seat_spec.input == race::SeatInput::kSynthetic) {
+    speed_reader = p.create_reader<msg::BoatState>(
+        [&](const msg::BoatState& b) {
+          if (b.boat_id == boat) boat_speed.store(b.speed);
+        },
+        "boat_feedback");
+  }
   RaceWatch watch(p);
 
   session::StationOptions so;

@@ -20,12 +20,21 @@
 
 namespace crewsim::transport {
 
+std::vector<std::pair<std::string, msg::TypeId>> AllTopics() {
+  std::vector<std::pair<std::string, msg::TypeId>> out;
+  for (msg::TypeId id : msg::AllTypeIds()) {
+    out.emplace_back(msg::GetTypeInfo(id).default_topic, id);
+    if (id == msg::TopicTraits<msg::BoatState>::kId) out.emplace_back("boat_feedback", id);
+  }
+  return out;
+}
+
 msg::TypeId TypeIdForTopic(const std::string& topic) {
   std::string known;
-  for (msg::TypeId id : msg::AllTypeIds()) {
-    if (topic == msg::GetTypeInfo(id).default_topic) return id;
+  for (const auto& [name, id] : AllTopics()) {
+    if (topic == name) return id;
     known += known.empty() ? "" : ", ";
-    known += msg::GetTypeInfo(id).default_topic;
+    known += name;
   }
   throw Error(util::StrCat("unknown topic '", topic, "': crewsim topics are ", known));
 }
@@ -108,8 +117,8 @@ int RunTopicsCommand(int argc, char** argv) {
   try {
     Participant p(o.config);
     std::vector<std::unique_ptr<ErasedReader>> readers;
-    for (msg::TypeId id : msg::AllTypeIds()) {
-      readers.push_back(std::make_unique<ErasedReader>(id, msg::GetTypeInfo(id).default_topic, nullptr));
+    for (const auto& [name, id] : AllTopics()) {
+      readers.push_back(std::make_unique<ErasedReader>(id, name, nullptr));
       p.wire_reader(*readers.back(), ObserverQos());
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(o.wait));
@@ -119,7 +128,7 @@ int RunTopicsCommand(int argc, char** argv) {
     for (const auto& r : readers) {
       const msg::TypeInfo& info = msg::GetTypeInfo(r->type());
       const ReaderStatus st = r->status();
-      std::printf("%-16s %-24s %-16s %7d %8llu %9.1f\n", info.default_topic, info.dds_type_name, info.keys,
+      std::printf("%-16s %-24s %-16s %7d %8llu %9.1f\n", r->topic().c_str(), info.dds_type_name, info.keys,
                   st.matched_writers, static_cast<unsigned long long>(st.samples),
                   o.wait > 0 ? static_cast<double>(st.samples) / o.wait : 0.0);
     }
@@ -157,13 +166,14 @@ int RunEchoCommand(int argc, char** argv) {
     const msg::TypeInfo& info = msg::GetTypeInfo(type);
     std::mutex mutex;
     std::atomic<long> printed{0};
-    ErasedReader reader(type, info.default_topic, [&](const void* s) {
+    const std::string topic = pos[0];
+    ErasedReader reader(type, topic, [&](const void* s) {
       std::lock_guard<std::mutex> lock(mutex);
       if (printed.load() >= o.count) return;
       msg::SampleHeader h = *info.header(const_cast<void*>(s));
       const double latency_us = static_cast<double>(NowNs() - h.t_source_ns) * 1e-3;
       if (!o.quiet) {
-        std::cout << "--- " << info.default_topic << " #" << printed.load() + 1 << " seq " << h.seq
+        std::cout << "--- " << topic << " #" << printed.load() + 1 << " seq " << h.seq
                   << " writer " << std::hex << h.writer_id << std::dec << " age " << std::fixed
                   << std::setprecision(0) << latency_us << " us\n";
         std::cout.unsetf(std::ios::fixed);
@@ -172,7 +182,7 @@ int RunEchoCommand(int argc, char** argv) {
       }
       ++printed;
     });
-    p.wire_reader(reader, Participant::TopicQos(info.default_topic));
+    p.wire_reader(reader, Participant::TopicQos(topic));
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
     while (printed.load() < o.count && std::chrono::steady_clock::now() < end) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

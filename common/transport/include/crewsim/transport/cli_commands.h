@@ -11,7 +11,17 @@
 // find a backend.
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "crewsim/msg/types.h"
+
 namespace crewsim::transport {
+
+/// Every topic of a session with its type: each type's default topic, plus
+/// boat_feedback (BoatState again, for the synthetic stations: deploy/qos/topics.yaml).
+std::vector<std::pair<std::string, msg::TypeId>> AllTopics();
 
 int RunTopicsCommand(int argc, char** argv);
 int RunEchoCommand(int argc, char** argv);
