@@ -231,7 +231,8 @@ int RunLaunchCommand(int argc, char** argv) {
       std::string("usage: crewsim launch FILE [--dds fastdds|cyclonedds] [--domain N] [--speed X]\n"
                   "                      [--jitter-delay S] [--realtime P]\n"
                   "  starts every process of a session here, shows their status, stops them all\n"
-                  "  on Ctrl-C or when the race ends\n");
+                  "  on Ctrl-C or when the race ends\n") +
+      kCommonHelp + "  --jitter-delay S  the integrators' longest wait for a late seat, s (default 0.03)\n";
   return Guard("launch", usage.c_str(), argc, argv, With({"jitter-delay"}), [&](const Parsed& p) {
     LaunchOptions lo;
     lo.app = Common(p);
