@@ -9,16 +9,20 @@
 namespace crewsim::e2e {
 namespace {
 
+// The crew of every session here: a 2x of two synthetic stations.
+constexpr const char* kDuoCrew =
+    "  - id: duo\n"
+    "    boat: 2x\n"
+    "    seats:\n"
+    "      - {name: A, height_m: 1.78, mass_kg: 74, rate_spm: 32, power_W: 250}\n"
+    "      - {name: B, height_m: 1.90, mass_kg: 88, rate_spm: 31, power_W: 300, start_delay_s: 0.02}\n";
+
 std::string SessionYaml(int domain) {
   return "session: e2e-2x\n"
          "dds: {vendor: fastdds, domain: " + std::to_string(domain) + ", network: loopback}\n"
          "rates: {seat_sample_hz: 100, boat_state_hz: 100, race_state_hz: 10}\n"
-         "crews:\n"
-         "  - id: duo\n"
-         "    boat: 2x\n"
-         "    seats:\n"
-         "      - {name: A, height_m: 1.78, mass_kg: 74, rate_spm: 32, power_W: 250}\n"
-         "      - {name: B, height_m: 1.90, mass_kg: 88, rate_spm: 31, power_W: 300, start_delay_s: 0.02}\n"
+         "crews:\n" +
+         std::string(kDuoCrew) +
          "opponents:\n"
          "  - {id: fast, kind: pace, split_500m_s: 80}\n"
          "  - {id: slow, kind: pace, split_500m_s: 150}\n"
@@ -103,12 +107,8 @@ TEST(E2eSession, SharedIntegratorTwoCrews) {
       "dds: {vendor: fastdds, domain: 154, network: loopback}\n"
       "rates: {seat_sample_hz: 100, boat_state_hz: 100, race_state_hz: 10}\n"
       "integrators: shared\n"
-      "crews:\n"
-      "  - id: duo\n"
-      "    boat: 2x\n"
-      "    seats:\n"
-      "      - {name: A, height_m: 1.78, mass_kg: 74, rate_spm: 32, power_W: 250}\n"
-      "      - {name: B, height_m: 1.90, mass_kg: 88, rate_spm: 31, power_W: 300, start_delay_s: 0.02}\n"
+      "crews:\n" +
+      std::string(kDuoCrew) +
       "  - id: solo\n"
       "    boat: 1x\n"
       "    seats:\n"
