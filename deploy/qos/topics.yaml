@@ -16,6 +16,12 @@
 # Rates: rower stations sample at 50-100 Hz; the simulator publishes boat state at 50 Hz;
 # stroke metrics once a stroke (~0.5 Hz); status once a second.
 topics:
+  # rower_sample and boat_state: the per-instance deadline detects a silent station or
+  # integrator; no liveliness lease on top. Fast DDS 2.9 asserts a writer's liveliness on
+  # every DATA it receives while the lease is finite (LivelinessManager wakes its event
+  # thread: ~4 futex calls and a context switch per sample); bench_transport, Cyclone
+  # writer -> Fast reader, KEEP_ALL burst: 37 000 samples/s with a 1 s lease, 51 000 without.
+  # A silent process shows on `status` (lease 3 s).
   rower_sample:            # per seat; reliable, bounded; deadline detects a silent station
     reliability: reliable
     durability: volatile
@@ -24,7 +30,7 @@ topics:
     max_samples: 100000
     deadline: 0.1          # 10 missed samples at 100 Hz
     liveliness: automatic
-    lease_duration: 1.0
+    lease_duration: infinite
   boat_state:              # durable for late joiners (displays, rigs that join late)
     reliability: reliable
     durability: transient_local
@@ -33,7 +39,7 @@ topics:
     max_samples: 100000
     deadline: 0.1
     liveliness: automatic
-    lease_duration: 1.0
+    lease_duration: infinite
   boat_feedback:           # BoatState again, for the synthetic stations (they row on the boat
                            # speed); its own topic so that boat_state fans out to the race
                            # service and displays only; the newest value is all that matters

@@ -115,6 +115,25 @@ class FastWriter final : public WriterBackend, private dds::DataWriterListener {
   dds::DataWriter* writer_ = nullptr;
 };
 
+// A type-erased sample collection for loaned takes: DataReader::take() lends it the
+// reader's own deserialised samples (has_ownership() && maximum() == 0 is the loan
+// request), so a take hands over every available sample without a copy. It never owns
+// samples: resize() is reached only by a non-loan take, which FastReader does not make.
+// The vendor's base has a public non-virtual destructor (as its own LoanableSequence
+// does); this final class lives on the stack and is never deleted through the base.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
+class LoanedSamples final : public dds::LoanableCollection {
+ public:
+  const void* at(int32_t i) const { return buffer()[i]; }
+
+ private:
+  void resize(size_type) override {
+    CREWSIM_THROW_UNLESS(false, "fastdds backend: LoanedSamples only takes loans");
+  }
+};
+#pragma GCC diagnostic pop
+
 class FastReader final : public ReaderBackend, private dds::DataReaderListener {
  public:
   FastReader(std::shared_ptr<Core> core, msg::TypeId type, const std::string& topic,
@@ -123,7 +142,6 @@ class FastReader final : public ReaderBackend, private dds::DataReaderListener {
         ops_(msg::fastdds::GetTypeOps(type)),
         info_(msg::GetTypeInfo(type)),
         sink_(std::move(sink)) {
-    vendor_ = ops_.new_vendor_sample();
     neutral_ = info_.new_sample();
     const dds::DataReaderQos rq = MapReaderQos(qos);
     dds::Topic* t = core_->topic(type, topic);
@@ -137,7 +155,6 @@ class FastReader final : public ReaderBackend, private dds::DataReaderListener {
       closed_ = true;
     }
     core_->subscriber->delete_datareader(reader_);
-    ops_.delete_vendor_sample(vendor_);
     info_.delete_sample(neutral_);
   }
   int matched_writers() const override {
@@ -150,12 +167,21 @@ class FastReader final : public ReaderBackend, private dds::DataReaderListener {
   void on_data_available(dds::DataReader* r) override {
     std::lock_guard<std::mutex> lock(mutex_);
     if (closed_) return;
-    dds::SampleInfo si;
+    // One loaned take per round hands over up to max_samples_per_read samples. Not
+    // take_next_sample(): Fast DDS 2.9 walks every instance's changes for each call (and
+    // the Debian build checks a debug assertion with a gettid syscall per change), so a
+    // reader of 512 seats fell from ~40 000 to ~4 000 samples/s once it was behind.
     // Bounded: at most what the history can hold, then the next callback continues.
-    for (int i = 0; i < 100000 && r->take_next_sample(vendor_, &si) == ReturnCode_t::RETCODE_OK; ++i) {
-      if (!si.valid_data) continue;
-      ops_.from_vendor(vendor_, neutral_);
-      sink_.on_sample(neutral_);
+    for (int round = 0; round < kMaxTakeRounds; ++round) {
+      LoanedSamples data;
+      dds::SampleInfoSeq infos;
+      if (r->take(data, infos) != ReturnCode_t::RETCODE_OK) break;
+      for (int32_t i = 0; i < data.length(); ++i) {
+        if (!infos[i].valid_data) continue;
+        ops_.from_vendor(data.at(i), neutral_);
+        sink_.on_sample(neutral_);
+      }
+      r->return_loan(data, infos);
     }
   }
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
@@ -168,13 +194,14 @@ class FastReader final : public ReaderBackend, private dds::DataReaderListener {
     if (sink_.on_status) sink_.on_status(StatusEvent::kLivelinessChanged, s.alive_count);
   }
 
+  static constexpr int kMaxTakeRounds = 4096;
+
   std::shared_ptr<Core> core_;
   const msg::fastdds::TypeOps& ops_;
   const msg::TypeInfo& info_;
   ReaderSink sink_;
   std::mutex mutex_;
   bool closed_ = false;
-  void* vendor_ = nullptr;
   void* neutral_ = nullptr;
   dds::DataReader* reader_ = nullptr;
 };

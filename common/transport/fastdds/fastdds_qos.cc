@@ -18,6 +18,7 @@ constexpr int32_t kMaxInstancesKeepAll = 16;  // KEEP_ALL topics (bursts, benchm
 constexpr double kHeartbeatPeriod = 0.05;     // s
 constexpr double kNackResponseDelay = 0.001;  // s
 constexpr double kHeartbeatResponseDelay = 0.001;  // s
+constexpr double kNackSupressionDuration = 0.005;  // s
 
 eprosima::fastrtps::Duration_t ToDuration(double seconds) {
   if (seconds <= 0.0) return eprosima::fastrtps::c_TimeInfinite;
@@ -109,6 +110,7 @@ dds::DataWriterQos MapWriterQos(const Qos& qos) {
   // 40 000 samples/s): with piggyback 23 515 of 119 960 samples lost, without 0; the
   // periodic heartbeat above still drives repairs.
   out.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  out.reliable_writer_qos().times.nackSupressionDuration = ToDuration(kNackSupressionDuration);
   // Classic CDR only (fastcdr 1.x); Cyclone reads XCDR1 (DEPENDENCIES.md 2).
   out.representation().m_value.clear();
   out.representation().m_value.push_back(dds::XCDR_DATA_REPRESENTATION);
