@@ -11,6 +11,7 @@
 //  * throughput: reliable KEEP_ALL, 8 seat instances, one writer thread writing as fast
 //    as the history allows for S seconds; rate = received / (first .. last arrival).
 // Results: a markdown table on stdout.
+#include <csignal>
 #include <unistd.h>
 
 #include <algorithm>
@@ -35,6 +36,19 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kWarmup = 200;
+
+// Where the writer process is, for the time-bound message (set before each phase; the
+// SIGALRM handler only reads it and write()s, both async-signal-safe).
+const char* volatile g_phase = "start";
+char g_pair[64] = "";
+
+void OnTimeBound(int) {
+  const char* parts[] = {"bench_transport: time bound reached, pair ", g_pair, ", phase ", g_phase, "\n"};
+  for (const char* s : parts) {
+    if (::write(STDERR_FILENO, s, std::strlen(s)) < 0) break;
+  }
+  ::_exit(3);
+}
 
 struct Options {
   int latency_samples = 5000;
@@ -152,7 +166,10 @@ void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& 
   FILE* child = ::popen(cmd.c_str(), "r");
   CREWSIM_THROW_UNLESS(child != nullptr, "cannot start ", cmd);
   uint64_t sent = 0;
+  std::snprintf(g_pair, sizeof(g_pair), "%s -> %s", std::string(VendorName(wv)).c_str(),
+                std::string(VendorName(rv)).c_str());
   {
+    g_phase = "discovery";
     Participant p(Config(wv, domain, "bench-writer"));
     auto wl = p.create_writer<msg::RowerSample>("bench_latency", LatencyQos());
     auto wt = p.create_writer<msg::RowerSample>("bench_throughput", ThroughputQos(o.rate));
@@ -160,6 +177,7 @@ void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& 
     std::this_thread::sleep_for(1s);  // both sides have discovered each other
     msg::RowerSample s = Sample();
     auto next = Clock::now();
+    g_phase = "latency";
     for (int k = 0; k < kWarmup + o.latency_samples; ++k) {
       s.header.t_source_ns = 0;
       wl->write(s);
@@ -169,6 +187,7 @@ void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& 
     std::this_thread::sleep_for(500ms);
     // Throughput: writer 0 is this participant; writers 1.. are their own participants
     // (one per station in a session), each in its own thread, all into the one reader.
+    g_phase = "throughput writers";
     std::vector<std::unique_ptr<Participant>> extra;
     std::vector<Writer<msg::RowerSample>*> writers{wt.get()};
     std::vector<std::unique_ptr<Writer<msg::RowerSample>>> extra_writers;
@@ -210,8 +229,11 @@ void RunPair(const char* self, Vendor wv, Vendor rv, int domain, const Options& 
     }
     for (auto& t : threads) t.join();
     sent = total.load();
+    g_phase = "retransmissions";
     std::this_thread::sleep_for(3s);  // keep the writer for retransmissions
+    g_phase = "writer teardown";
   }
+  g_phase = "reader result";
   char line[256] = {0};
   double p50 = 0, p99 = 0, mx = 0, rate = 0;
   size_t n = 0;
@@ -268,6 +290,8 @@ int main(int argc, char** argv) {
     // Bounded even if a vendor's internals hang (a 2-writer KEEP_ALL Fast DDS run once spun
     // in its heartbeat thread for minutes): SIGALRM ends the process.
     const double per_pair = 60.0 + 2.0 * (o.seconds + 1e-3 * (kWarmup + o.latency_samples));
+    std::fflush(stdout);
+    std::signal(SIGALRM, OnTimeBound);
     ::alarm(static_cast<unsigned>(per_pair * static_cast<double>(vendors.size() * vendors.size())));
     for (Vendor wv : vendors) {
       for (Vendor rv : vendors) {
