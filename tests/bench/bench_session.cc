@@ -43,6 +43,7 @@
 #include "crewsim/msg/boat_state.h"
 #include "crewsim/msg/rower_sample.h"
 #include "crewsim/race/launcher.h"
+#include "crewsim/util/check.h"
 #include "crewsim/race/opponents.h"
 #include "crewsim/session/integrator_core.h"
 #include "crewsim/session/station_core.h"
@@ -89,10 +90,6 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   std::vector<std::pair<double, std::int64_t>> samples;  // (t, write time) of every seat's sample
   std::vector<std::pair<double, std::int64_t>> states;   // (T, arrival)
   std::map<long long, std::int64_t> state_write;         // T slot -> the integrator's write time
-  auto rs = p.create_reader<msg::RowerSample>([&](const msg::RowerSample& m) {
-    std::lock_guard<std::mutex> l(mu);
-    samples.emplace_back(m.t, m.header.t_source_ns);
-  });
   auto bs = p.create_reader<msg::BoatState>([&](const msg::BoatState& m) {
     const std::int64_t now = transport::NowNs();
     if (m.t <= 1.0) return;  // held states and the first second (discovery, warm-up)
@@ -112,11 +109,44 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   lo.app.realtime_priority = g_realtime;
   lo.exe = CREWSIM_EXE;
   auto specs = apps::BuildLaunchSpecs(s, lo);
+  // When each sample left its station: the stations' write logs, not a subscriber of
+  // rower_sample here (a display has none, and each one would cost every station write
+  // one more unicast copy on loopback).
+  std::vector<std::filesystem::path> write_logs;
+  for (auto& spec : specs) {
+    if (spec.name.rfind("station/", 0) != 0) continue;
+    write_logs.push_back(dir / ("write-log-" + std::to_string(write_logs.size() + 1) + ".csv"));
+    spec.argv.insert(spec.argv.end(), {"--write-log", write_logs.back().string()});
+  }
+  std::string integrator_counters;
   race::LauncherOptions opt;
-  opt.on_line = [](const std::string&, bool, const std::string&) {};
+  opt.on_line = [&](const std::string&, bool, const std::string& line) {
+    if (line.rfind("counters: integrator", 0) == 0) {
+      std::lock_guard<std::mutex> l(mu);
+      integrator_counters = line;
+    }
+  };
   race::Launcher launcher(opt);
   launcher.Start(specs);
   launcher.Run();  // the race ends at max_duration_s (DNF): the race service exits, the rest stop
+  for (const auto& wl : write_logs) {
+    std::ifstream f(wl);
+    CREWSIM_THROW_UNLESS(f.good(), "bench_session: a station wrote no log ", wl.string());
+    std::string line;
+    std::getline(f, line);  // header
+    while (std::getline(f, line)) {
+      unsigned long long seq = 0;
+      double t = 0.0;
+      long long w = 0;
+      if (std::sscanf(line.c_str(), "%llu,%lf,%lld", &seq, &t, &w) == 3) samples.emplace_back(t, w);
+    }
+  }
+  // Nothing lost: the integrator accepted every sample the stations wrote after the
+  // start, none of them late.
+  const auto counter = [&](const std::string& key) -> long long {
+    const auto at = integrator_counters.find(" " + key + "=");
+    return at == std::string::npos ? -1 : std::atoll(integrator_counters.c_str() + at + key.size() + 2);
+  };
   // A sample at t first enters the seat's spline on the segment ending at t - h
   // (RecordedSeat::FinalUntil), so the first boat state that includes it is the first
   // with T > t - 2h.
@@ -154,12 +184,12 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   }
   std::printf("latency %-10s 8+ stations %5.0f Hz, boat state 100 Hz, jitter delay %2.0f ms: %zu states, %zu samples; "
               "sample->state every sample p50 %.3f p99 %.3f max %.3f ms; completing sample p50 %.3f p99 %.3f ms; "
-              "state age p50 %.2f p99 %.2f ms; rower samples lost %llu\n"
+              "state age p50 %.2f p99 %.2f ms; samples written %zu, accepted by the integrator %lld, late %lld\n"
               "        parts: seat skew (first to last sample write of a state) p50 %.3f p99 %.3f ms; completing "
               "sample write -> state write p50 %.3f p99 %.3f ms; state write -> display p50 %.3f p99 %.3f ms\n",
               std::string(transport::VendorName(vendor)).c_str(), rate, jitter * 1e3, states.size(), every.size(),
               Pct(every, 0.5), Pct(every, 0.99), Pct(every, 1.0), Pct(completing, 0.5), Pct(completing, 0.99),
-              Pct(age, 0.5), Pct(age, 0.99), static_cast<unsigned long long>(rs->status().lost), Pct(skew, 0.5),
+              Pct(age, 0.5), Pct(age, 0.99), samples.size(), counter("accepted"), counter("late_dropped"), Pct(skew, 0.5),
               Pct(skew, 0.99), Pct(in_integrator, 0.5), Pct(in_integrator, 0.99), Pct(state_hop, 0.5),
               Pct(state_hop, 0.99));
   std::fflush(stdout);

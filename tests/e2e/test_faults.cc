@@ -3,6 +3,9 @@
 // station sending garbage (NaN, out of range, time going backwards), a seat
 // going silent and returning, a late-joining seat. The boat keeps going and
 // finishes; the integrator's counters and log say what happened.
+#include <cstdio>
+#include <map>
+
 #include "e2e_harness.h"
 
 namespace crewsim::e2e {
@@ -59,13 +62,55 @@ TEST(E2eFaults, DuplicateSeatAndGarbage) {
   RemoveDir(run);
 }
 
+// The station's --write-log: one line per published sample, "seq,t_s,t_source_ns".
+struct WriteLogLine {
+  unsigned long long seq;
+  double t;
+  long long t_source_ns;
+};
+std::vector<WriteLogLine> ReadWriteLog(const std::filesystem::path& path) {
+  std::vector<WriteLogLine> out;
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  EXPECT_EQ(line, "seq,t_s,t_source_ns");
+  while (std::getline(f, line)) {
+    WriteLogLine w{};
+    EXPECT_EQ(std::sscanf(line.c_str(), "%llu,%lf,%lld", &w.seq, &w.t, &w.t_source_ns), 3) << line;
+    out.push_back(w);
+  }
+  return out;
+}
+
 TEST(E2eFaults, SilentSeatReturnsAndLateJoiner) {
+  const auto write_log = std::filesystem::temp_directory_path() /
+                         ("crewsim_e2e_silent_write_log_" + std::to_string(::getpid()) + ".csv");
   const SessionRun run = RunSession("silent", SessionYaml(162), 162, transport::Vendor::kFastDds,
-                                    [](std::vector<race::ProcessSpec>& specs) {
+                                    [&](std::vector<race::ProcessSpec>& specs) {
                                       AddFlags(specs, "station/duo/1", {"--silent-at", "0", "--silent-for", "2"});
-                                      AddFlags(specs, "station/duo/2", {"--silent-at", "5", "--silent-for", "1.5"});
+                                      AddFlags(specs, "station/duo/2", {"--silent-at", "5", "--silent-for", "1.5",
+                                                                        "--write-log", write_log.string()});
                                     });
   ExpectFinished(run);
+  // The write log of seat 2 is what the recorder received from it, sample for sample
+  // (same sequence numbers, times and source stamps), with the silence left out.
+  const auto logged = ReadWriteLog(write_log);
+  std::filesystem::remove(write_log);
+  std::map<unsigned long long, const msg::RowerSample*> received;
+  for (const auto& m : run.samples) {
+    if (m.seat == 2) received[m.header.seq] = &m;
+  }
+  ASSERT_GT(logged.size(), 500u);
+  EXPECT_EQ(logged.size(), received.size());
+  for (std::size_t i = 0; i < logged.size(); ++i) {
+    const auto& w = logged[i];
+    EXPECT_EQ(w.seq, i + 1);  // every published sample, in order
+    EXPECT_FALSE(w.t >= 5.0 && w.t < 6.5) << "logged a withheld sample at t = " << w.t;
+    const auto it = received.find(w.seq);
+    ASSERT_NE(it, received.end()) << "seq " << w.seq;
+    EXPECT_NEAR(it->second->t, w.t, 1e-9);
+    EXPECT_EQ(it->second->header.t_source_ns, w.t_source_ns);
+  }
   EXPECT_TRUE(Logged(run, "seat 1 joined"));         // late joiner: first heard at t = 2 s
   EXPECT_TRUE(Logged(run, "seat 2 silent since"));   // seat 2 went silent at 5 s ...
   EXPECT_TRUE(Logged(run, "seat 2 is back"));        // ... and came back at 6.5 s

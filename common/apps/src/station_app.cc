@@ -1,8 +1,10 @@
 // StationApp: one rig's samples onto DDS on the race clock (apps.h).
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "app_util.h"
@@ -14,8 +16,34 @@
 
 namespace crewsim::apps {
 
-StationApp::StationApp(AppOptions o, std::string crew, int seat, StationFaults faults)
-    : o_(std::move(o)), crew_(std::move(crew)), seat_(seat), faults_(faults) {}
+StationApp::StationApp(AppOptions o, std::string crew, int seat, StationFaults faults, std::string write_log)
+    : o_(std::move(o)), crew_(std::move(crew)), seat_(seat), faults_(faults), write_log_(std::move(write_log)) {}
+
+namespace {
+
+struct WrittenSample {
+  std::uint64_t seq;
+  double t_s;
+  std::int64_t t_source_ns;
+};
+
+// `f`: opened for writing at the start, so a bad path fails before the session.
+void SaveWriteLog(std::FILE* f, const std::string& path, const std::vector<WrittenSample>& log,
+                  std::uint64_t not_logged) {
+  std::fprintf(f, "seq,t_s,t_source_ns\n");
+  for (const auto& w : log) {
+    std::fprintf(f, "%llu,%.9f,%lld\n", static_cast<unsigned long long>(w.seq), w.t_s,
+                 static_cast<long long>(w.t_source_ns));
+  }
+  const bool ok = std::fclose(f) == 0;
+  CREWSIM_THROW_UNLESS(ok, "station: writing --write-log file '", path, "' failed");
+  if (not_logged > 0) {
+    std::fprintf(stderr, "station: warning: --write-log holds the first %zu samples; %llu later ones not logged\n",
+                 log.size(), static_cast<unsigned long long>(not_logged));
+  }
+}
+
+}  // namespace
 
 int StationApp::Run() {
   o_.validate();
@@ -75,6 +103,15 @@ int StationApp::Run() {
   so.rate_hz = rate;
   session::StationCore core(std::move(source), so, pdd, {}, [&](const std::string& l) { LogLine("station", l); });
 
+  std::vector<WrittenSample> write_log;
+  std::uint64_t not_logged = 0;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> write_log_file(nullptr, &std::fclose);
+  if (!write_log_.empty()) {
+    write_log_file.reset(std::fopen(write_log_.c_str(), "w"));
+    CREWSIM_THROW_UNLESS(write_log_file != nullptr, "station: cannot write --write-log file '", write_log_, "'");
+    write_log.reserve(std::min<std::size_t>(kMaxWriteLog, 1 << 16));
+  }
+
   const std::int64_t t0 = watch.WaitForStart(race, *this);
   if (t0 == 0) return 0;
   const SessionClock clock{t0, o_.speed};
@@ -87,7 +124,18 @@ int StationApp::Run() {
       ++withheld;
       return;
     }
-    writer->write(ToMsg(out, boat));
+    msg::RowerSample m = ToMsg(out, boat);
+    if (write_log_.empty()) {
+      writer->write(m);
+    } else {
+      m.header.t_source_ns = transport::NowNs();  // the stamp the writer would give it
+      const std::uint64_t seq = writer->write(m);
+      if (write_log.size() < kMaxWriteLog) {
+        write_log.push_back({seq, out.t, m.header.t_source_ns});
+      } else {
+        ++not_logged;
+      }
+    }
     if (!garbage_sent && faults_.garbage_at >= 0.0 && out.t >= faults_.garbage_at) {
       garbage_sent = true;
       msg::RowerSample g = ToMsg(out, boat);
@@ -140,6 +188,7 @@ int StationApp::Run() {
               static_cast<unsigned long long>(line != nullptr ? line->before_start() : 0),
               static_cast<unsigned long long>(c.parse_errors));
   std::fflush(stdout);
+  if (write_log_file) SaveWriteLog(write_log_file.release(), write_log_, write_log, not_logged);
   return 0;
 }
 

@@ -77,14 +77,21 @@ class App {
 
 class StationApp : public App {
  public:
-  StationApp(AppOptions o, std::string crew, int seat, StationFaults faults = {});
+  /// `write_log`: if not empty, a CSV file written when the station stops, one line per
+  /// published sample, "seq,t_s,t_source_ns" (sequence number, race time, wall time it
+  /// was written, ns since the epoch): when each sample left this station, for latency
+  /// measurements that must not add a subscriber. At most kMaxWriteLog lines.
+  StationApp(AppOptions o, std::string crew, int seat, StationFaults faults = {}, std::string write_log = {});
   int Run() override;
+
+  static constexpr std::size_t kMaxWriteLog = std::size_t{1} << 21;  ///< 35 min at 1 kHz
 
  private:
   AppOptions o_;
   std::string crew_;
   int seat_;
   StationFaults faults_;
+  std::string write_log_;
 };
 
 /// The crew boats `crews` (session crew ids; {"all"}: every crew of the session) in
