@@ -283,7 +283,8 @@ int main(int argc, char** argv) {
   try {
     if (!o.child_reader.empty()) return RunReader(o);
     std::printf("| writer -> reader (2 processes) | latency p50 (us) | p99 (us) | max (us) | latency samples "
-                "received | samples/s (KEEP_ALL) | sent | received | lost |\n");
+                "received | samples/s (%s) | sent | received | lost |\n",
+                o.rate > 0.0 ? "paced, KEEP_LAST 64" : "KEEP_ALL burst");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     int d = o.domain;
     const std::vector<Vendor> vendors = AvailableVendors();
