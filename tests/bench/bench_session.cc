@@ -43,12 +43,12 @@
 #include "crewsim/msg/boat_state.h"
 #include "crewsim/msg/rower_sample.h"
 #include "crewsim/race/launcher.h"
-#include "crewsim/util/check.h"
 #include "crewsim/race/opponents.h"
 #include "crewsim/session/integrator_core.h"
 #include "crewsim/session/station_core.h"
 #include "crewsim/sim/crew_builder.h"
 #include "crewsim/transport/participant.h"
+#include "crewsim/util/check.h"
 
 #ifndef CREWSIM_EXE
 #error "CREWSIM_EXE must name the crewsim executable"
@@ -141,8 +141,8 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
       if (std::sscanf(line.c_str(), "%llu,%lf,%lld", &seq, &t, &w) == 3) samples.emplace_back(t, w);
     }
   }
-  // Nothing lost: the integrator accepted every sample the stations wrote after the
-  // start, none of them late.
+  // The integrator's own counts, printed beside what the stations wrote (the last few
+  // samples leave after the race service has ended the session and are not counted).
   const auto counter = [&](const std::string& key) -> long long {
     const auto at = integrator_counters.find(" " + key + "=");
     return at == std::string::npos ? -1 : std::atoll(integrator_counters.c_str() + at + key.size() + 2);
