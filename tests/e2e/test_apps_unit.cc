@@ -6,8 +6,10 @@
 #include <limits>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -234,6 +236,34 @@ TEST(AppsCommands, ExitCodes) {
   EXPECT_EQ(Exit("launch x.yaml --realtime 2.5"), 2);
   EXPECT_EQ(Exit("integrator --session x.yaml --crew a,,b"), 2);  // empty crew id
   EXPECT_EQ(Exit("integrator --session x.yaml --crew all,b"), 2);
+}
+
+TEST(AppsCommands, StationWriteLogThatCannotBeWrittenFailsAtOnce) {
+  // Before the session starts (no race service runs here: the station would wait).
+  const auto path = std::filesystem::temp_directory_path() / ("crewsim_unit_writelog_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << "session: unit\n"
+                         "dds: {vendor: cyclonedds, domain: 166, network: loopback}\n"
+                         "crews:\n"
+                         "  - id: duo\n"
+                         "    boat: 2x\n"
+                         "    seats:\n"
+                         "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
+                         "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
+                         "races:\n"
+                         "  - {id: heat, distance_m: 500, lanes: [duo]}\n";
+  // Bounded: a station that did not fail would wait for a start that never comes.
+  const std::string cmd = "timeout 20 " + std::string(CREWSIM_EXE) + " station --session " + path.string() +
+                          " --crew duo --seat 1 --write-log /nonexistent/dir/log.csv 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  const int rc = ::pclose(p);
+  std::filesystem::remove(path);
+  EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 1) << out;
+  EXPECT_NE(out.find("cannot write --write-log file '/nonexistent/dir/log.csv': No such file"), std::string::npos)
+      << out;
 }
 
 TEST(AppsLaunch, RealtimePriorityGoesToEveryProcess) {

@@ -1,8 +1,10 @@
 // StationApp: one rig's samples onto DDS on the race clock (apps.h).
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -108,7 +110,8 @@ int StationApp::Run() {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> write_log_file(nullptr, &std::fclose);
   if (!write_log_.empty()) {
     write_log_file.reset(std::fopen(write_log_.c_str(), "w"));
-    CREWSIM_THROW_UNLESS(write_log_file != nullptr, "station: cannot write --write-log file '", write_log_, "'");
+    CREWSIM_THROW_UNLESS(write_log_file != nullptr, "station: cannot write --write-log file '", write_log_,
+                         "': ", std::strerror(errno));
     write_log.reserve(std::min<std::size_t>(kMaxWriteLog, 1 << 16));
   }
 
