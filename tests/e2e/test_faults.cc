@@ -93,19 +93,23 @@ TEST(E2eFaults, SilentSeatReturnsAndLateJoiner) {
                                     });
   ExpectFinished(run);
   // The write log of seat 2 is what the recorder received from it, sample for sample
-  // (same sequence numbers, times and source stamps), with the silence left out.
+  // (same sequence numbers, times and source stamps), with the silence left out. The
+  // recorder stops when the race service ends the session, so the station may log a
+  // last few samples it never saw (1 in some runs; bound: 0.1 s at 100 Hz).
   const auto logged = ReadWriteLog(write_log);
   std::filesystem::remove(write_log);
   std::map<unsigned long long, const msg::RowerSample*> received;
   for (const auto& m : run.samples) {
     if (m.seat == 2) received[m.header.seq] = &m;
   }
-  ASSERT_GT(logged.size(), 500u);
-  EXPECT_EQ(logged.size(), received.size());
+  ASSERT_GT(received.size(), 500u);
+  ASSERT_GE(logged.size(), received.size());
+  EXPECT_LE(logged.size() - received.size(), 10u);
   for (std::size_t i = 0; i < logged.size(); ++i) {
     const auto& w = logged[i];
     EXPECT_EQ(w.seq, i + 1);  // every published sample, in order
     EXPECT_FALSE(w.t >= 5.0 && w.t < 6.5) << "logged a withheld sample at t = " << w.t;
+    if (i >= received.size()) continue;  // the tail after the recorder stopped
     const auto it = received.find(w.seq);
     ASSERT_NE(it, received.end()) << "seq " << w.seq;
     EXPECT_NEAR(it->second->t, w.t, 1e-9);
