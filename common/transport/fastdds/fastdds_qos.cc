@@ -15,7 +15,6 @@ constexpr double kMaxBlockingTime = 2.0;  // s
 // finite): 8 seats x 8 boats x 16 races, or 1024 processes on the status topic.
 constexpr int32_t kMaxInstances = 1024;
 constexpr int32_t kMaxInstancesKeepAll = 16;  // KEEP_ALL topics (bursts, benchmarks)
-constexpr int32_t kAllocatedKeepAll = 8192;
 constexpr double kHeartbeatPeriod = 0.05;     // s
 constexpr double kNackResponseDelay = 0.001;  // s
 constexpr double kHeartbeatResponseDelay = 0.001;  // s
@@ -74,15 +73,7 @@ void MapCommon(const Qos& in, Q& out) {
   out.resource_limits().max_samples = in.max_samples;
   out.resource_limits().max_instances =
       in.history == Qos::History::kKeepAll ? kMaxInstancesKeepAll : kMaxInstances;
-  // Preallocated samples. Beyond them a writer's per-reader list of unacknowledged
-  // changes (ReaderProxy::changes_for_reader_) grows by one element per write, a
-  // reallocation and copy each time: bench_transport fastdds -> fastdds, KEEP_ALL burst,
-  // 33 000-41 000 samples/s with 256, 48 000-62 000 with 8192. KEEP_LAST histories stay
-  // near depth x instances written; each preallocated sample costs its maximum payload
-  // (8192 doubled a station's resident memory, 20 -> 43 MB).
-  out.resource_limits().allocated_samples =
-      std::min(in.max_samples, in.history == Qos::History::kKeepAll ? kAllocatedKeepAll
-                                                                    : std::max(256, in.depth * 16));
+  out.resource_limits().allocated_samples = std::min(in.max_samples, 256);
   out.deadline().period = ToDuration(in.deadline);
   switch (in.liveliness) {
     case Qos::Liveliness::kAutomatic: out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS; break;
