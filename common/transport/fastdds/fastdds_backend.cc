@@ -168,9 +168,10 @@ class FastReader final : public ReaderBackend, private dds::DataReaderListener {
     std::lock_guard<std::mutex> lock(mutex_);
     if (closed_) return;
     // One loaned take per round hands over up to max_samples_per_read samples. Not
-    // take_next_sample(): Fast DDS 2.9 walks every instance's changes for each call (and
-    // the Debian build checks a debug assertion with a gettid syscall per change), so a
-    // reader of 512 seats fell from ~40 000 to ~4 000 samples/s once it was behind.
+    // take_next_sample(): Fast DDS 2.9 walks the instances' changes for each call (and
+    // the Debian build checks a debug assertion with a gettid syscall per change), so
+    // once behind, a reader fell further behind (bench_transport, Cyclone writer, 128
+    // instances paced at 51 200/s: 8 285 samples/s with take_next_sample, 51 266 now).
     // Bounded: at most what the history can hold, then the next callback continues.
     for (int round = 0; round < kMaxTakeRounds; ++round) {
       LoanedSamples data;
