@@ -26,22 +26,22 @@
 namespace crewsim::apps {
 namespace {
 
-race::SessionFile Session() {
-  return race::ParseSessionText(
-      "session: unit\n"
-      "dds: {vendor: cyclonedds, domain: 7}\n"
-      "crews:\n"
-      "  - id: duo\n"
-      "    boat: 2x\n"
-      "    seats:\n"
-      "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
-      "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
-      "opponents:\n"
-      "  - {id: pace, kind: pace, split_500m_s: 100}\n"
-      "races:\n"
-      "  - {id: heat, distance_m: 500, lanes: [duo, pace]}\n",
-      "/tmp/unit-session.yaml");
+std::string UnitSessionYaml(int domain) {
+  return "session: unit\n"
+         "dds: {vendor: cyclonedds, domain: " + std::to_string(domain) + ", network: loopback}\n"
+         "crews:\n"
+         "  - id: duo\n"
+         "    boat: 2x\n"
+         "    seats:\n"
+         "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
+         "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
+         "opponents:\n"
+         "  - {id: pace, kind: pace, split_500m_s: 100}\n"
+         "races:\n"
+         "  - {id: heat, distance_m: 500, lanes: [duo, pace]}\n";
 }
+
+race::SessionFile Session() { return race::ParseSessionText(UnitSessionYaml(7), "/tmp/unit-session.yaml"); }
 
 TEST(AppsMessages, BoatAndRaceNumbers) {
   const auto s = Session();
@@ -241,16 +241,7 @@ TEST(AppsCommands, ExitCodes) {
 TEST(AppsCommands, StationWriteLogThatCannotBeWrittenFailsAtOnce) {
   // Before the session starts (no race service runs here: the station would wait).
   const auto path = std::filesystem::temp_directory_path() / ("crewsim_unit_writelog_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path) << "session: unit\n"
-                         "dds: {vendor: cyclonedds, domain: 166, network: loopback}\n"
-                         "crews:\n"
-                         "  - id: duo\n"
-                         "    boat: 2x\n"
-                         "    seats:\n"
-                         "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
-                         "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
-                         "races:\n"
-                         "  - {id: heat, distance_m: 500, lanes: [duo]}\n";
+  std::ofstream(path) << UnitSessionYaml(166);
   // Bounded: a station that did not fail would wait for a start that never comes.
   const std::string cmd = "timeout 20 " + std::string(CREWSIM_EXE) + " station --session " + path.string() +
                           " --crew duo --seat 1 --write-log /nonexistent/dir/log.csv 2>&1";
