@@ -110,6 +110,10 @@ dds::DataWriterQos MapWriterQos(const Qos& qos) {
   // 40 000 samples/s): with piggyback 23 515 of 119 960 samples lost, without 0; the
   // periodic heartbeat above still drives repairs.
   out.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  // NACK suppression: with the default 0 every write schedules an immediate event that
+  // then contends for the writer's mutex (futex calls 13 026 -> 1 871 per s, bench_transport
+  // fastdds -> cyclonedds burst); a NACK for a sample younger than 5 ms waits for the next
+  // heartbeat.
   out.reliable_writer_qos().times.nackSupressionDuration = ToDuration(kNackSupressionDuration);
   // Classic CDR only (fastcdr 1.x); Cyclone reads XCDR1 (DEPENDENCIES.md 2).
   out.representation().m_value.clear();
