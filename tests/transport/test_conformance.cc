@@ -169,6 +169,31 @@ TEST_P(Conformance, ReliableBurstWithoutLoss) {
   EXPECT_EQ(count.load(), kN);
 }
 
+// A writer that is about to go (a process's last heartbeat, the final race state)
+// waits until its reliable readers have everything. Here the reader is in this
+// process, which both vendors serve in the writer's own thread, so only the way
+// through is checked; a stuck reader in another process, where the wait must time
+// out, is E2eStatus.* (tests/e2e/test_status.cc).
+TEST_P(Conformance, WaitForAcknowledgments) {
+  const int d = DomainFor(10, GetParam());
+  Participant pub(LoopbackConfig(GetParam(), d, "rig"));
+  Participant sub(LoopbackConfig(GetParam(), d, "console"));
+  Qos q = Participant::TopicQos("rower_sample");
+  q.history = Qos::History::kKeepAll;
+  q.deadline = 0.0;
+  std::atomic<uint64_t> count{0};
+  auto r = sub.create_reader<msg::RowerSample>("rower_acks", q, [&](const msg::RowerSample&) { ++count; });
+  auto w = pub.create_writer<msg::RowerSample>("rower_acks", q);
+  ASSERT_TRUE(w->wait_for_readers(1, 10s));
+  ASSERT_TRUE(r->wait_for_writers(1, 10s));
+  EXPECT_TRUE(w->wait_for_acknowledgments(1s));  // nothing written yet: nothing to wait for
+  constexpr uint64_t kN = 2000;
+  const msg::RowerSample s = MakeSample<msg::RowerSample>(0);
+  for (uint64_t k = 0; k < kN; ++k) w->write(s);
+  EXPECT_TRUE(w->wait_for_acknowledgments(20s));
+  EXPECT_TRUE(WaitUntil([&] { return count.load() == kN; }, 5.0)) << count.load() << " of " << kN;
+}
+
 // Loss is visible: the reader counts sequence gaps per writer (the writer skips numbers
 // as if samples had been lost on the wire), and per-writer counting keeps two writers apart.
 TEST_P(Conformance, SequenceGapsDetected) {

@@ -37,6 +37,7 @@ class CycloneWriter final : public WriterBackend {
   void dispose(const void* neutral_sample) override;
   void assert_liveliness() override;
   int matched_readers() const override;
+  bool wait_for_acknowledgments(double timeout_s) override;
 
   /// Called from the Cyclone listener.
   void report(StatusEvent event, int64_t value) const;

@@ -88,6 +88,13 @@ void CycloneWriter::assert_liveliness() {
   CheckRc(dds_assert_liveliness(e), "dds_assert_liveliness('", topic_name_, "')");
 }
 
+bool CycloneWriter::wait_for_acknowledgments(double timeout_s) {
+  const dds_return_t rc = dds_wait_for_acks(writer_, static_cast<dds_duration_t>(timeout_s * 1e9));
+  if (rc == DDS_RETCODE_TIMEOUT) return false;
+  CheckRc(rc, "dds_wait_for_acks('", topic_name_, "')");
+  return true;
+}
+
 int CycloneWriter::matched_readers() const {
   dds_publication_matched_status_t st{};
   CheckRc(dds_get_publication_matched_status(writer_, &st), "dds_get_publication_matched_status('",

@@ -90,6 +90,11 @@ class FastWriter final : public WriterBackend, private dds::DataWriterListener {
     writer_->dispose(vendor_, dds::HANDLE_NIL);
   }
   void assert_liveliness() override { writer_->assert_liveliness(); }
+  bool wait_for_acknowledgments(double timeout_s) override {
+    const auto sec = static_cast<std::int32_t>(timeout_s);
+    const auto ns = static_cast<std::uint32_t>((timeout_s - sec) * 1e9);
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(sec, ns)) == ReturnCode_t::RETCODE_OK;
+  }
   int matched_readers() const override {
     dds::PublicationMatchedStatus st;
     writer_->get_publication_matched_status(st);

@@ -48,6 +48,9 @@ class WriterBackend {
   /// Asserts liveliness (for MANUAL_BY_* liveliness kinds).
   virtual void assert_liveliness() = 0;
   virtual int matched_readers() const = 0;
+  /// Blocks until every matched reliable reader has acknowledged every sample written
+  /// so far, or `timeout_s` passes; false on timeout.
+  virtual bool wait_for_acknowledgments(double timeout_s) = 0;
 };
 
 class ReaderBackend {

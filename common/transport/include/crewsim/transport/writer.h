@@ -33,6 +33,12 @@ class WriterBase {
   /// Waits until at least `n` readers are matched; false on timeout.
   bool wait_for_readers(int n, std::chrono::duration<double> timeout) const;
   void assert_liveliness() { backend_->assert_liveliness(); }
+  /// Waits until every matched reliable reader has acknowledged everything written so
+  /// far; false on timeout. Call it before a process drops its last samples' writer
+  /// (a reader may otherwise see the writer gone before its final sample arrives).
+  bool wait_for_acknowledgments(std::chrono::duration<double> timeout) {
+    return backend_->wait_for_acknowledgments(timeout.count());
+  }
   /// Test hook: advances the sequence number by `n` as if n samples had been lost on the
   /// way, so a test can check the reader's gap count through a real backend.
   void skip_sequence_numbers_for_test(uint64_t n) {
