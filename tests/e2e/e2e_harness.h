@@ -28,6 +28,7 @@
 #include "crewsim/msg/race_state.h"
 #include "crewsim/msg/rower_sample.h"
 #include "crewsim/msg/seat_loads.h"
+#include "crewsim/msg/status.h"
 #include "crewsim/race/launcher.h"
 #include "crewsim/race/session_file.h"
 #include "crewsim/sim/simulate.h"
@@ -49,6 +50,7 @@ struct SessionRun {
   std::vector<msg::BoatState> states;
   std::vector<msg::SeatLoads> loads;
   std::vector<msg::RaceState> races;
+  std::vector<msg::Status> statuses;  ///< every process's heartbeats, in arrival order
   transport::ReaderStatus samples_status, states_status, loads_status;
 
   /// Lines of process `name` containing `text`.
@@ -75,6 +77,14 @@ struct SessionRun {
       if (p != std::string::npos) return std::stoll(l.substr(p + key.size() + 2));
     }
     return -1;
+  }
+  /// Heartbeats of the process whose status key starts with `name` + "@".
+  std::vector<msg::Status> StatusOf(const std::string& name) const {
+    std::vector<msg::Status> out;
+    for (const auto& h : statuses) {
+      if (h.process.rfind(name + "@", 0) == 0) out.push_back(h);
+    }
+    return out;
   }
   /// The last race state received (the final one when the race finished).
   const msg::RaceState* FinalRace() const { return races.empty() ? nullptr : &races.back(); }
@@ -125,6 +135,10 @@ inline SessionRun RunSession(const std::string& tag, const std::string& yaml, in
     std::lock_guard<std::mutex> l(mu);
     run.races.push_back(m);
   });
+  auto hb = p->create_reader<msg::Status>([&](const msg::Status& m) {
+    std::lock_guard<std::mutex> l(mu);
+    run.statuses.push_back(m);
+  });
 
   apps::LaunchOptions lo;
   lo.app.session_path = path.string();
@@ -169,6 +183,7 @@ inline SessionRun RunSession(const std::string& tag, const std::string& yaml, in
   bs.reset();
   sl.reset();
   rc.reset();
+  hb.reset();
   p.reset();
   for (const auto& l : run.Lines("race", "")) std::printf("%s\n", l.c_str());
   for (const auto& l : run.lines) {

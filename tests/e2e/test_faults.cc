@@ -121,6 +121,20 @@ TEST(E2eFaults, SilentSeatReturnsAndLateJoiner) {
   EXPECT_EQ(run.Counter("integrator/duo", "seat_absences"), 1);
   EXPECT_EQ(run.Counter("integrator/duo", "seat_returns"), 1);
   EXPECT_EQ(run.Counter("integrator/duo", "seats_present"), 2);
+  // The integrator's heartbeat said so too (degraded, one seat absent, then running
+  // again), and every process said goodbye when the session ended.
+  const auto beats = run.StatusOf("integrator-duo");
+  const auto degraded = std::find_if(beats.begin(), beats.end(), [](const msg::Status& h) {
+    return h.state == msg::kProcDegraded && h.detail.find(", 1 seats absent") != std::string::npos;
+  });
+  EXPECT_NE(degraded, beats.end()) << beats.size() << " integrator heartbeats, none degraded with one seat absent";
+  EXPECT_TRUE(std::any_of(degraded, beats.end(), [](const msg::Status& h) { return h.state == msg::kProcRunning; }))
+      << "not running again after the seat came back";
+  for (const char* name : {"race", "integrator-duo", "station-duo-1", "station-duo-2"}) {
+    const auto of = run.StatusOf(name);
+    ASSERT_FALSE(of.empty()) << "no heartbeat from " << name;
+    EXPECT_EQ(of.back().state, msg::kProcStopping) << name << ": " << of.back().detail;
+  }
   // The boat states on DDS show it: seat 1 absent before 2 s, seat 2 absent within (5.25, 6.5) s.
   bool s1_absent_early = false, s2_absent = false, s2_back = false;
   for (const auto& b : run.states) {

@@ -3,17 +3,20 @@
 // Wakes on every rower sample (and at least every millisecond of session time for the
 // jitter-delay bound and the held state before the start), so a boat state leaves as
 // soon as the samples that complete it are in (IntegratorOptions::release_early).
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "app_util.h"
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/util/check.h"
+#include "status_beacon.h"
 
 namespace crewsim::apps {
 namespace {
@@ -36,6 +39,42 @@ struct Lane {
   bool announced = false, running = false, reported = false;
   std::uint64_t after_finish = 0, before_start = 0;
   std::vector<session::RowerSampleOut> inbox, batch;
+};
+
+// What the status heartbeat says, summed over the crews by the loop after each pass
+// and read by the beacon's thread.
+struct Heartbeat {
+  std::atomic<std::uint64_t> accepted{0}, rejected{0}, late{0};
+  std::atomic<int> started{0}, seats_absent{0};  // started: crews on the water or home
+
+  /// Stores the sums; returns the process state they mean (msg::kProc*).
+  std::uint8_t Update(const std::vector<std::unique_ptr<Lane>>& lanes) {
+    std::uint64_t n_accepted = 0, n_rejected = 0, n_late = 0;
+    int n_started = 0, n_absent = 0;
+    for (const auto& l : lanes) {
+      const auto& c = l->core->counters();
+      n_accepted += c.accepted;
+      n_rejected += c.rejected_foreign_crew + c.rejected_foreign_seat + c.rejected_oar_count +
+                    c.rejected_duplicate_station + c.rejected_invalid;
+      n_late += c.late_dropped;
+      if (l->announced) ++n_started;
+      // Absent seats of a boat still on the water that has published a state.
+      if (l->running && l->core->last_state().seat_count > 0) n_absent += l->n_seats - c.seats_present;
+    }
+    accepted.store(n_accepted, std::memory_order_relaxed);
+    rejected.store(n_rejected, std::memory_order_relaxed);
+    late.store(n_late, std::memory_order_relaxed);
+    started.store(n_started, std::memory_order_relaxed);
+    seats_absent.store(n_absent, std::memory_order_relaxed);
+    return n_started == 0 ? msg::kProcStarting : n_absent > 0 ? msg::kProcDegraded : msg::kProcRunning;
+  }
+  std::string Note(const std::string& crews) const {
+    if (started.load(std::memory_order_relaxed) == 0) return crews + ": held at the start";
+    return crews + ": accepted " + std::to_string(accepted.load(std::memory_order_relaxed)) + ", late " +
+           std::to_string(late.load(std::memory_order_relaxed)) + ", rejected " +
+           std::to_string(rejected.load(std::memory_order_relaxed)) + ", " +
+           std::to_string(seats_absent.load(std::memory_order_relaxed)) + " seats absent";
+  }
 };
 
 void PrintCounters(const Lane& l) {
@@ -80,6 +119,15 @@ int IntegratorApp::Run() {
   auto loads_w = p.create_writer<msg::SeatLoads>();
   auto stroke_w = p.create_writer<msg::StrokeMetrics>();
 
+  // The stations' copy of each boat state leaves one tick after the state itself: its
+  // eight sends and the eight wake-ups they cause then no longer compete with the
+  // displays' copy for the cores (a synthetic station uses the speed only when it
+  // computes its next sample, 2 ms before that sample's slot). Written by the loop
+  // thread only (the sinks run inside Tick).
+  const std::int64_t tick_ns = static_cast<std::int64_t>(1e6 / o_.speed);  // 1 ms of session time
+  std::vector<msg::BoatState> feedback_due;
+  std::int64_t feedback_at_ns = 0;
+
   std::vector<std::unique_ptr<Lane>> lanes;
   std::map<std::uint32_t, Lane*> by_boat;
   for (const std::string& id : ids) {
@@ -102,11 +150,12 @@ int IntegratorApp::Run() {
     if (o_.jitter_delay_s >= 0.0) io.jitter_delay_s = o_.jitter_delay_s;
     session::IntegratorSinks sinks;
     const std::uint32_t boat = l.boat;
-    // Displays and race control first; then the stations' copy (deploy/qos/topics.yaml).
-    sinks.boat_state = [&state_w, &feedback_w, boat](const session::BoatStateOut& b) {
+    // Displays and race control now; the stations' copy a tick later (deploy/qos/topics.yaml).
+    sinks.boat_state = [&state_w, &feedback_due, &feedback_at_ns, tick_ns, boat](const session::BoatStateOut& b) {
       const msg::BoatState m = ToMsg(b, boat);
       state_w->write(m);
-      feedback_w->write(m);
+      if (feedback_due.empty()) feedback_at_ns = transport::NowNs() + tick_ns;
+      feedback_due.push_back(m);
     };
     sinks.seat_loads = [&loads_w, boat](const session::SeatLoadsOut& x) { loads_w->write(ToMsg(x, boat)); };
     sinks.stroke_metrics = [&stroke_w, boat](const session::StrokeMetricsOut& m) { stroke_w->write(ToMsg(m, boat)); };
@@ -129,10 +178,12 @@ int IntegratorApp::Run() {
     cv.notify_one();
   });
   RaceWatch watch(p);
+  Heartbeat hb;
+  const std::string crews_note = ids.size() == 1 ? ids[0] : std::to_string(ids.size()) + " crews";
+  StatusBeacon beacon(p, name, "integrator", [&hb, &crews_note] { return hb.Note(crews_note); });
 
   const double held_dt = 1.0 / s.rates.boat_state_hz;
   const std::int64_t held_ns = static_cast<std::int64_t>(held_dt / o_.speed * 1e9);
-  const std::int64_t tick_ns = static_cast<std::int64_t>(1e6 / o_.speed);  // 1 ms of session time
   while (!stopping()) {
     {
       std::unique_lock<std::mutex> lock(mu);
@@ -177,6 +228,11 @@ int IntegratorApp::Run() {
         l.after_finish += l.batch.size();  // the boat is home: nothing to integrate
       }
       l.batch.clear();
+    }
+    beacon.SetState(hb.Update(lanes));
+    if (!feedback_due.empty() && transport::NowNs() >= feedback_at_ns) {
+      for (const auto& m : feedback_due) feedback_w->write(m);
+      feedback_due.clear();
     }
   }
   samples_r.reset();  // no callback may touch the lanes from here on

@@ -1,13 +1,16 @@
 // OpponentsApp: the session's virtual boats over DDS (apps.h).
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "app_util.h"
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/util/check.h"
+#include "status_beacon.h"
 
 namespace crewsim::apps {
 
@@ -40,19 +43,32 @@ int OpponentsApp::Run() {
   transport::Participant p(MakeParticipantConfig(s, o_, "opponents"));
   auto writer = p.create_writer<msg::BoatState>();
   RaceWatch watch(p);
+  // A boat publishes (held at the line, then racing) once its race's start time is announced.
+  std::atomic<std::size_t> announced{0};
+  std::atomic<std::uint64_t> states{0};
+  const std::size_t n_boats = boats.size();
+  StatusBeacon beacon(p, "opponents", "opponents", [&] {
+    return std::to_string(n_boats) + " boats, " + std::to_string(announced.load(std::memory_order_relaxed)) +
+           " with a start time, " + std::to_string(states.load(std::memory_order_relaxed)) + " states published";
+  });
   const double dt = 1.0 / s.rates.boat_state_hz;
   std::int64_t next = transport::NowNs();
   while (!stopping()) {
+    std::size_t n_announced = 0;
     for (auto& b : boats) {
       if (!b.clock.started()) {
         b.clock.t_start_ns = watch.t_start_ns(b.race);
         if (!b.clock.started()) continue;
       }
+      ++n_announced;
       b.last_t = std::max(b.last_t, b.clock.Now());
       const race::OpponentState st = b.op->StateAt(b.last_t);
       writer->write(ToMsg(st, b.number));
       ++b.published;
+      states.fetch_add(1, std::memory_order_relaxed);
     }
+    announced.store(n_announced, std::memory_order_relaxed);
+    if (n_announced > 0) beacon.SetState(msg::kProcRunning);
     next += static_cast<std::int64_t>(dt / o_.speed * 1e9);
     SleepUntilNs(next, this);
   }

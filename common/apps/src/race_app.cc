@@ -1,5 +1,6 @@
 // RaceApp: race control for every race of the session over DDS (apps.h).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "crewsim/apps/messages.h"
 #include "crewsim/race/race_registry.h"
 #include "crewsim/util/check.h"
+#include "status_beacon.h"
 
 namespace crewsim::apps {
 namespace {
@@ -87,6 +89,14 @@ int RaceApp::Run() {
     for (const auto& st : registry.States(now)) writer->write(ToMsg(st, s, t_start_ns[st.race_id]));
   };
   std::map<std::string, race::RacePhase> phase;
+  std::atomic<int> n_countdown{0}, n_racing{0}, n_done{0};
+  const std::size_t n_races = s.races.size();
+  StatusBeacon beacon(p, "race", "race", [&] {
+    return std::to_string(n_races) + " races: " + std::to_string(n_countdown.load(std::memory_order_relaxed)) +
+           " in countdown, " + std::to_string(n_racing.load(std::memory_order_relaxed)) + " racing, " +
+           std::to_string(n_done.load(std::memory_order_relaxed)) + " done";
+  });
+  beacon.SetState(msg::kProcRunning);
   std::set<std::string> finished_seen;
   std::vector<Report> batch;
   const std::int64_t period = static_cast<std::int64_t>(1e9 / (s.rates.race_state_hz * o_.speed));
@@ -112,11 +122,15 @@ int RaceApp::Run() {
     batch.clear();
     const double now = now_s();
     registry.Tick(now);
+    int counting = 0, on_course = 0, done = 0;
     for (const auto& st : registry.States(now)) {
       if (phase[st.race_id] != st.phase) {
         phase[st.race_id] = st.phase;
         LogLine("race", "race " + st.race_id + ": " + race::RacePhaseName(st.phase));
       }
+      counting += st.phase == race::RacePhase::kCountdown ? 1 : 0;
+      on_course += st.phase == race::RacePhase::kRacing ? 1 : 0;
+      done += st.phase == race::RacePhase::kFinished || st.phase == race::RacePhase::kAborted ? 1 : 0;
       for (const auto& l : st.lanes) {
         if ((l.finished || l.dnf) && finished_seen.insert(l.boat_id).second) {
           LogLine("race", "race " + st.race_id + ": " + l.boat_id +
@@ -124,6 +138,9 @@ int RaceApp::Run() {
         }
       }
     }
+    n_countdown.store(counting, std::memory_order_relaxed);
+    n_racing.store(on_course, std::memory_order_relaxed);
+    n_done.store(done, std::memory_order_relaxed);
     if (registry.AllDone()) break;
     if (transport::NowNs() >= next_pub) {
       publish(now);
@@ -141,10 +158,13 @@ int RaceApp::Run() {
   std::printf("\n");
   std::fflush(stdout);
   // Let the final (durable) state reach every reader: publish it again after
-  // a pause (keep_last 1: a reader that missed the first gets the second).
+  // a pause (keep_last 1: a best-effort reader that missed the first gets the
+  // second), then wait until every reliable reader has acknowledged it.
   SleepUntilNs(transport::NowNs() + 500'000'000);
   publish(now);
-  SleepUntilNs(transport::NowNs() + 500'000'000);
+  if (!writer->wait_for_acknowledgments(std::chrono::seconds(2))) {
+    LogLine("race", "warning: the final race state was not acknowledged by every reader within 2 s");
+  }
   return 0;
 }
 

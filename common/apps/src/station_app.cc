@@ -11,6 +11,7 @@
 
 #include "app_util.h"
 #include "line_seat.h"
+#include "status_beacon.h"
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/sim/crew_builder.h"
@@ -83,7 +84,8 @@ int StationApp::Run() {
         sim::SeatSyntheticParams(crew->crew, seat_ - 1, {}), sim::SeatSyntheticRig(*inputs.model, seat_ - 1), so);
   }
 
-  transport::Participant p(MakeParticipantConfig(s, o_, "station-" + crew_ + "-" + std::to_string(seat_)));
+  const std::string participant_name = "station-" + crew_ + "-" + std::to_string(seat_);
+  transport::Participant p(MakeParticipantConfig(s, o_, participant_name));
   auto writer = p.create_writer<msg::RowerSample>();
   std::atomic<double> boat_speed{0.0};
   // Only a synthetic rower rows on the boat speed (blade slip); rig files and live rigs
@@ -97,6 +99,12 @@ int StationApp::Run() {
         "boat_feedback");
   }
   RaceWatch watch(p);
+  std::atomic<std::uint64_t> published{0};
+  const std::string where = "crew " + crew_ + " seat " + std::to_string(seat_);
+  StatusBeacon beacon(p, participant_name, "station", [&published, &where] {
+    const std::uint64_t n = published.load(std::memory_order_relaxed);
+    return n == 0 ? where + ": waiting for the start" : where + ": " + std::to_string(n) + " samples published";
+  });
 
   session::StationOptions so;
   so.crew = crew_;
@@ -119,6 +127,7 @@ int StationApp::Run() {
   if (t0 == 0) return 0;
   const SessionClock clock{t0, o_.speed};
   LogLine(role, "start signal heard; publishing at " + std::to_string(rate) + " Hz");
+  beacon.SetState(msg::kProcRunning);
 
   std::uint64_t withheld = 0;
   bool garbage_sent = false;
@@ -128,6 +137,7 @@ int StationApp::Run() {
       return;
     }
     msg::RowerSample m = ToMsg(out, boat);
+    published.fetch_add(1, std::memory_order_relaxed);
     if (write_log_.empty()) {
       writer->write(m);
     } else {
