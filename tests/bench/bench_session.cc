@@ -150,12 +150,16 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
   // A sample at t first enters the seat's spline on the segment ending at t - h
   // (RecordedSeat::FinalUntil), so the first boat state that includes it is the first
   // with T > t - 2h.
-  std::vector<double> every, completing, age, in_integrator, state_hop, skew;
+  std::vector<double> every, completing, age, in_integrator, state_hop, skew, first_late, last_late;
   {
     std::lock_guard<std::mutex> l(mu);
     std::sort(states.begin(), states.end());
     std::map<long long, std::pair<std::int64_t, double>> newest;  // state index -> (latest write, its latency)
     std::map<long long, std::int64_t> oldest;                     // state index -> earliest write
+    // How late after its slot (the wall time of its t) each state's first and last
+    // sample left: a late first write is a late wake-up of every station; a late last
+    // write alone is the stations queueing for the two cores.
+    std::map<long long, std::pair<double, double>> lateness;  // state index -> (min, max) ms
     for (const auto& [t, w] : samples) {
       if (t <= 1.0) continue;
       const auto it = std::upper_bound(states.begin(), states.end(), std::make_pair(t - 2.0 * h + 1e-9, INT64_MAX));
@@ -166,6 +170,15 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
       if (w > n.first) n = {w, ms};
       auto& o = oldest[it - states.begin()];
       if (o == 0 || w < o) o = w;
+      if (t_start_ns != 0) {
+        const double late_ms = (static_cast<double>(w) - (static_cast<double>(t_start_ns) + t * 1e9)) * 1e-6;
+        auto [at, fresh] = lateness.try_emplace(it - states.begin(), late_ms, late_ms);
+        if (!fresh) at->second = {std::min(at->second.first, late_ms), std::max(at->second.second, late_ms)};
+      }
+    }
+    for (const auto& [i, mm] : lateness) {
+      first_late.push_back(mm.first);
+      last_late.push_back(mm.second);
     }
     for (const auto& [i, n] : newest) {
       completing.push_back(n.second);
@@ -186,12 +199,14 @@ void Latency(transport::Vendor vendor, double rate, int domain, double seconds) 
               "sample->state every sample p50 %.3f p99 %.3f max %.3f ms; completing sample p50 %.3f p99 %.3f ms; "
               "state age p50 %.2f p99 %.2f ms; samples written %zu, accepted by the integrator %lld, late %lld\n"
               "        parts: seat skew (first to last sample write of a state) p50 %.3f p99 %.3f ms; completing "
-              "sample write -> state write p50 %.3f p99 %.3f ms; state write -> display p50 %.3f p99 %.3f ms\n",
+              "sample write -> state write p50 %.3f p99 %.3f ms; state write -> display p50 %.3f p99 %.3f ms\n"
+              "        first sample write after its slot p50 %.3f p99 %.3f ms; last p50 %.3f p99 %.3f ms\n",
               std::string(transport::VendorName(vendor)).c_str(), rate, jitter * 1e3, states.size(), every.size(),
               Pct(every, 0.5), Pct(every, 0.99), Pct(every, 1.0), Pct(completing, 0.5), Pct(completing, 0.99),
               Pct(age, 0.5), Pct(age, 0.99), samples.size(), counter("accepted"), counter("late_dropped"), Pct(skew, 0.5),
               Pct(skew, 0.99), Pct(in_integrator, 0.5), Pct(in_integrator, 0.99), Pct(state_hop, 0.5),
-              Pct(state_hop, 0.99));
+              Pct(state_hop, 0.99), Pct(first_late, 0.5), Pct(first_late, 0.99), Pct(last_late, 0.5),
+              Pct(last_late, 0.99));
   std::fflush(stdout);
   std::filesystem::remove_all(dir);
 }
@@ -490,6 +505,7 @@ int main(int argc, char** argv) {
   bool lat = false, cap = false, cap_dds = false;
   double seconds = 20.0;
   int crews = 16, pace = 32, models = 32;
+  double only_rate = 0.0;  // --rate: latency at this station rate only
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--latency")) lat = true;
     else if (!std::strcmp(argv[i], "--capacity")) cap = true;
@@ -500,15 +516,17 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--models") && i + 1 < argc) models = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--realtime") && i + 1 < argc) g_realtime = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--jitter-delay") && i + 1 < argc) g_jitter = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--rate") && i + 1 < argc) only_rate = std::atof(argv[++i]);
     else {
       std::printf(
           "usage: bench_session [--latency] [--capacity] [--capacity-dds] [--seconds S]\n"
-          "                     [--crews N] [--pace N] [--models N] [--realtime P]\n"
+          "                     [--crews N] [--pace N] [--models N] [--realtime P] [--rate HZ]\n"
           "  --latency       8+ session per vendor at 100 Hz and 1 kHz: sample -> boat state latency\n"
           "  --capacity      crews and opponents one process advances, no DDS\n"
           "  --capacity-dds  N 8+ crews in one integrator process + opponents over DDS, per vendor\n"
           "                  (default 16 crews, 32 pace boats, 32 model 8+ crews)\n"
           "  --realtime P    latency: the session's processes and this display under SCHED_FIFO P\n"
+          "  --rate HZ       latency: this station rate only (100 or 1000; default both)\n"
           "  --jitter-delay S  capacity-dds: the integrator's jitter delay (default 0.03 s)\n"
           "  none given: --latency --capacity --capacity-dds; --seconds: session length (20)\n");
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
@@ -526,7 +544,10 @@ int main(int argc, char** argv) {
   if (lat) {
     int domain = 224;
     for (auto v : transport::AvailableVendors()) {
-      for (double rate : {100.0, 1000.0}) Latency(v, rate, domain++, seconds);
+      for (double rate : {100.0, 1000.0}) {
+        if (only_rate <= 0.0 || rate == only_rate) Latency(v, rate, domain, seconds);
+        ++domain;
+      }
     }
   }
   if (cap) {
