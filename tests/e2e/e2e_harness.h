@@ -42,6 +42,8 @@ namespace crewsim::e2e {
 
 struct SessionRun {
   std::filesystem::path dir;
+  /// Removes `dir` when the last copy of the run goes, also when an ASSERT ends a test early.
+  std::shared_ptr<void> dir_cleanup;
   race::SessionFile session;
   int exit_code = -1;
   bool timed_out = false;
@@ -109,6 +111,10 @@ inline SessionRun RunSession(const std::string& tag, const std::string& yaml, in
   SessionRun run;
   run.dir = std::filesystem::temp_directory_path() / ("crewsim_e2e_" + tag + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(run.dir);
+  run.dir_cleanup = std::shared_ptr<void>(nullptr, [d = run.dir](void*) {
+    std::error_code ec;
+    std::filesystem::remove_all(d, ec);
+  });
   const auto path = run.dir / "session.yaml";
   std::ofstream(path) << yaml;
   run.session = race::LoadSessionFile(path.string());
@@ -305,11 +311,6 @@ inline void SetVendor(std::vector<race::ProcessSpec>& specs, const std::string& 
       if (s.argv[i] == "--dds") s.argv[i + 1] = std::string(transport::VendorName(v));
     }
   }
-}
-
-inline void RemoveDir(const SessionRun& run) {
-  std::error_code ec;
-  std::filesystem::remove_all(run.dir, ec);
 }
 
 }  // namespace crewsim::e2e

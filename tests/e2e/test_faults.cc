@@ -59,7 +59,6 @@ TEST(E2eFaults, DuplicateSeatAndGarbage) {
   EXPECT_TRUE(Logged(run, "time_not_increasing"));
   EXPECT_EQ(run.Counter("integrator/duo", "seat_absences"), 0);
   ExpectLoadsForEverySeat(run, "duo");
-  RemoveDir(run);
 }
 
 // The station's --write-log: one line per published sample, "seq,t_s,t_source_ns".
@@ -146,7 +145,6 @@ TEST(E2eFaults, SilentSeatReturnsAndLateJoiner) {
   EXPECT_TRUE(s1_absent_early);
   EXPECT_TRUE(s2_absent);
   EXPECT_TRUE(s2_back);
-  RemoveDir(run);
 }
 
 }  // namespace

@@ -76,7 +76,6 @@ TEST(E2eLineSeat, UdpRigRowsASingle) {
   EXPECT_GT(run.Counter("integrator/solo", "accepted"), 500);
   EXPECT_EQ(run.samples_status.lost, 0u);
   ExpectLoadsForEverySeat(run, "solo");
-  RemoveDir(run);
 }
 
 }  // namespace

@@ -80,7 +80,6 @@ TEST_F(E2eNetNs, StationsIntegratorSubscriberOnThreeHosts) {
   EXPECT_FALSE(run.Lines("race", "slow finished in").empty());
   EXPECT_GT(run.Counter("integrator/duo", "accepted"), 1000);
   EXPECT_EQ(run.Counter("integrator/duo", "late_dropped"), 0);
-  RemoveDir(run);
 }
 
 }  // namespace

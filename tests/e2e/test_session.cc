@@ -80,13 +80,11 @@ void CheckRun(const SessionRun& run, const std::string& tag) {
 TEST(E2eSession, FastDds) {
   const SessionRun run = RunSession("fast", SessionYaml(151), 151, transport::Vendor::kFastDds);
   CheckRun(run, "fastdds");
-  RemoveDir(run);
 }
 
 TEST(E2eSession, CycloneDds) {
   const SessionRun run = RunSession("cyclone", SessionYaml(152), 152, transport::Vendor::kCycloneDds);
   CheckRun(run, "cyclonedds");
-  RemoveDir(run);
 }
 
 TEST(E2eSession, StationsFastIntegratorCyclone) {
@@ -96,7 +94,6 @@ TEST(E2eSession, StationsFastIntegratorCyclone) {
                                SetVendor(specs, "race", transport::Vendor::kCycloneDds);
                              });
   CheckRun(run, "mixed (stations fastdds, integrator + race cyclonedds)");
-  RemoveDir(run);
 }
 
 // Two crews in one integrator process (`integrators: shared`, `--crew all`): both
@@ -143,7 +140,6 @@ TEST(E2eSession, SharedIntegratorTwoCrews) {
   }
   EXPECT_EQ(run.samples_status.lost, 0u);
   EXPECT_EQ(run.loads_status.lost, 0u);
-  RemoveDir(run);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -134,6 +135,10 @@ void CheckHeartbeatAndLiveliness(transport::Vendor vendor, int domain) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("crewsim_e2e_status_" + std::to_string(domain) + "_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << SessionYaml(domain);
+  const std::shared_ptr<void> remove_file(nullptr, [path](void*) {  // also when an ASSERT ends the test
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  });
   StatusMonitor mon(vendor, domain);
   // No race service runs: the station waits for a start that never comes, beating.
   Child station({CREWSIM_EXE, "station", "--session", path.string(), "--crew", "duo", "--seat", "1", "--dds",
@@ -203,7 +208,6 @@ void CheckHeartbeatAndLiveliness(transport::Vendor vendor, int domain) {
     const auto beats = from_station(v);
     return !beats.empty() && beats.back().state == msg::kProcStopping;
   })) << "no kProcStopping heartbeat at the end";
-  std::filesystem::remove(path);
 }
 
 TEST(E2eStatus, FastDdsHeartbeatLivelinessAndStop) { CheckHeartbeatAndLiveliness(transport::Vendor::kFastDds, 167); }
