@@ -1,6 +1,7 @@
 // crewsim-dds-tools: the DDS tools until the crewsim CLI dispatches to them.
 //   crewsim-dds-tools topics [--dds V] [--domain N] [--profile P] [--wait S]
 //   crewsim-dds-tools echo TOPIC [--dds V] [--domain N] [--count N] [--timeout S] [--quiet]
+//   crewsim-dds-tools status [--dds V] [--domain N] [--wait S]
 //   crewsim-dds-tools pub TOPIC [--dds V] [--domain N] [--count N] [--rate HZ] [--readers N]
 //   crewsim-dds-tools discovery-server [--server HOST:PORT] [--timeout S]
 // pub writes default-valued samples (all zero) and is meant for tests and smoke checks.
@@ -80,13 +81,14 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   if (argc < 2) {
-    std::fprintf(stderr, "usage: crewsim-dds-tools topics|echo|pub|discovery-server [options]\n");
+    std::fprintf(stderr, "usage: crewsim-dds-tools topics|echo|status|pub|discovery-server [options]\n");
     return 2;
   }
   const std::string cmd = argv[1];
   try {
     if (cmd == "topics") return RunTopicsCommand(argc - 1, argv + 1);
     if (cmd == "echo") return RunEchoCommand(argc - 1, argv + 1);
+    if (cmd == "status") return RunStatusCommand(argc - 1, argv + 1);
     if (cmd == "pub") return RunPub(argc - 1, argv + 1);
     if (cmd == "discovery-server") return RunDiscoveryServer(argc - 1, argv + 1);
   } catch (const crewsim::Error& e) {

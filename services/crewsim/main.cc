@@ -26,6 +26,7 @@ constexpr const char* kUsage =
 #ifdef CREWSIM_HAVE_TRANSPORT
     "  topics     list the DDS topics of a live session\n"
     "  echo       print live samples of a DDS topic\n"
+    "  status     the processes of a live session, from their heartbeats\n"
 #endif
 #ifdef CREWSIM_HAVE_APPS
     "  launch     start every process of a session here (crewsim launch FILE [--dds V])\n"
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   if (cmd == "simulate") return crewsim::cli::RunSimulateCommand(argc - 1, argv + 1);
   if (cmd == "rig-setup") return crewsim::cli::RunRigSetupCommand(argc - 1, argv + 1);
 #if defined(CREWSIM_HAVE_TRANSPORT) || defined(CREWSIM_HAVE_APPS)
-  for (const char* dds_cmd : {"topics", "echo", "launch", "station", "integrator", "opponents", "race"}) {
+  for (const char* dds_cmd : {"topics", "echo", "status", "launch", "station", "integrator", "opponents", "race"}) {
     if (cmd != dds_cmd) continue;
     // Exec crewsim-session from this binary's folder with the same arguments.
     char self[PATH_MAX];

@@ -1,4 +1,4 @@
-// crewsim-session: the DDS commands of crewsim (topics, echo, launch,
+// crewsim-session: the DDS commands of crewsim (topics, echo, status, launch,
 // station, integrator, opponents, race). Users run them as `crewsim <command>`;
 // crewsim execs this binary, which keeps the DDS libraries out of the offline
 // commands' start-up.
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
 #ifdef CREWSIM_HAVE_TRANSPORT
   if (cmd == "topics") return crewsim::transport::RunTopicsCommand(argc - 1, argv + 1);
   if (cmd == "echo") return crewsim::transport::RunEchoCommand(argc - 1, argv + 1);
+  if (cmd == "status") return crewsim::transport::RunStatusCommand(argc - 1, argv + 1);
 #endif
 #ifdef CREWSIM_HAVE_APPS
   if (cmd == "launch") return crewsim::apps::RunLaunchCommand(argc - 1, argv + 1);

@@ -3,7 +3,8 @@
 // waiting for its race's start beats once a second with its role, pid, state and
 // note; a hung process (SIGSTOP) loses its writer's liveliness within the 3 s
 // lease and regains it when it runs again (SIGCONT); a clean stop (SIGTERM) sends
-// kProcStopping before the process exits 0. A writer here that waits for the
+// kProcStopping before the process exits 0. `crewsim status --watch` shows the
+// station starting, then silent while it is stopped. A writer here that waits for the
 // station's acknowledgments (it reads race_state) times out while it is stopped.
 // Per vendor, each on its own domain.
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
@@ -178,6 +180,15 @@ void CheckHeartbeatAndLiveliness(transport::Vendor vendor, int domain) {
   race_w->write(other_race);
   EXPECT_TRUE(race_w->wait_for_acknowledgments(seconds(10))) << "a running reader did not acknowledge";
 
+  // The operator's console: `crewsim status --watch` started while the station runs
+  // shows it starting, then silent while it is stopped (its output is read below).
+  const std::string console_cmd = std::string(CREWSIM_EXE) + " status --domain " + std::to_string(domain) +
+                                  " --dds " + std::string(transport::VendorName(vendor)) +
+                                  " --wait 2 --watch --timeout 7 2>&1";
+  FILE* console = ::popen(console_cmd.c_str(), "r");
+  ASSERT_NE(console, nullptr);
+  std::this_thread::sleep_for(seconds(3));  // its first table has the running station
+
   // Hung: no heartbeat and, within the 3 s lease (plus slack for a loaded host),
   // not alive.
   ::kill(station.pid(), SIGSTOP);
@@ -192,6 +203,25 @@ void CheckHeartbeatAndLiveliness(transport::Vendor vendor, int domain) {
   race_w->write(other_race);
   EXPECT_FALSE(race_w->wait_for_acknowledgments(std::chrono::milliseconds(500)))
       << "acknowledged by a stopped process";
+  std::string console_out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, console) != nullptr) console_out += buf;  // ends with its --timeout
+  const int console_rc = ::pclose(console);
+  EXPECT_TRUE(WIFEXITED(console_rc) && WEXITSTATUS(console_rc) == 0) << console_out;
+  const std::string pid_col = " " + std::to_string(pid) + " ";
+  auto station_lines = [&](const std::string& state) {
+    int n = 0;
+    for (std::size_t at = 0; (at = console_out.find("station-duo-1@", at)) != std::string::npos; ++at) {
+      const std::string line = console_out.substr(at, console_out.find('\n', at) - at);
+      if (line.find(" station ") != std::string::npos && line.find(" " + state + " ") != std::string::npos &&
+          line.find(pid_col) != std::string::npos) {
+        ++n;
+      }
+    }
+    return n;
+  };
+  EXPECT_GE(station_lines("starting"), 1) << console_out;
+  EXPECT_GE(station_lines("silent"), 1) << console_out;
 
   // Running again: alive, beating.
   ::kill(station.pid(), SIGCONT);

@@ -7,12 +7,14 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "crewsim/msg/status.h"
 #include "crewsim/transport/cli_options.h"
 #include "crewsim/transport/erased.h"
 #include "crewsim/transport/participant.h"
@@ -69,11 +71,15 @@ CliOptions ParseCliOptions(int argc, char** argv, std::vector<std::string>* posi
     else if (a == "--server") o.config.discovery_server = value();
     else if (a == "--bind") o.config.tcp_address = value();
     else if (a == "--count") o.count = std::stol(value());
-    else if (a == "--timeout") o.timeout = std::stod(value());
+    else if (a == "--timeout") {
+      o.timeout = std::stod(value());
+      o.timeout_given = true;
+    }
     else if (a == "--wait") o.wait = std::stod(value());
     else if (a == "--rate") o.rate = std::stod(value());
     else if (a == "--readers") o.readers = std::stoi(value());
     else if (a == "--quiet") o.quiet = true;
+    else if (a == "--watch") o.watch = true;
     else if (a.rfind("--", 0) == 0) throw Error(util::StrCat("unknown option ", a));
     else if (positional != nullptr) positional->push_back(a);
     else throw Error(util::StrCat("unexpected argument ", a));
@@ -195,6 +201,87 @@ int RunEchoCommand(int argc, char** argv) {
     return printed.load() >= o.count ? 0 : 1;
   } catch (const Error& e) {
     std::fprintf(stderr, "crewsim echo: %s\n", e.what());
+    return 2;
+  }
+}
+
+const char* ProcessStateName(std::uint8_t state) {
+  switch (state) {
+    case msg::kProcStarting: return "starting";
+    case msg::kProcRunning: return "running";
+    case msg::kProcDegraded: return "degraded";
+    case msg::kProcStopping: return "stopping";
+    default: return "unknown";
+  }
+}
+
+int RunStatusCommand(int argc, char** argv) {
+  if (WantsHelp(argc, argv)) {
+    std::printf("usage: crewsim status [options]\n\nOne line per process of a live session, from the "
+                "`status` heartbeat every process sends once a second: role, state, pid, uptime, age of "
+                "the last heartbeat and a short note. With --watch, a process whose last heartbeat is "
+                "older than the 3 s lease shows as silent (hung, killed, or its host unreachable).\n\n"
+                "options:\n%s"
+                "  --wait S                   listen for S seconds before the first table (default 2)\n"
+                "  --watch                    then print the table again every second, until Ctrl-C\n"
+                "  --timeout S                with --watch: stop after S seconds\n",
+                kCommonOptions);
+    return 0;
+  }
+  CliOptions o;
+  try {
+    o = ParseCliOptions(argc, argv, nullptr);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "crewsim status: %s\n", e.what());
+    return 2;
+  }
+  try {
+    Participant p(o.config);
+    std::mutex mutex;
+    std::map<std::string, msg::Status> latest;  // by process key: the newest heartbeat
+    // The deployed QoS (reliable, transient local): each live process's latest
+    // heartbeat arrives at once, the rest as they are sent.
+    auto reader = p.create_reader<msg::Status>([&](const msg::Status& s) {
+      std::lock_guard<std::mutex> lock(mutex);
+      auto [it, fresh] = latest.try_emplace(s.process, s);
+      if (!fresh && s.header.t_source_ns >= it->second.header.t_source_ns) it->second = s;
+    });
+    const double lease_s = Participant::TopicQos("status").lease_duration;
+    auto print_table = [&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      const std::int64_t now = NowNs();
+      std::printf("%-32s %-12s %-9s %8s %10s %7s  %s   (%s, domain %d)\n", "PROCESS", "ROLE", "STATE", "PID",
+                  "UPTIME_S", "LAST_S", "DETAIL", std::string(VendorName(o.config.vendor)).c_str(),
+                  o.config.domain_id);
+      for (const auto& [key, s] : latest) {
+        const double age_s = static_cast<double>(now - s.header.t_source_ns) * 1e-9;
+        const bool silent = lease_s > 0.0 && age_s > lease_s && s.state != msg::kProcStopping;
+        std::printf("%-32s %-12s %-9s %8u %10.1f %7.1f  %s\n", key.c_str(), s.role.c_str(),
+                    silent ? "silent" : ProcessStateName(s.state), s.pid, s.uptime, age_s, s.detail.c_str());
+      }
+      std::fflush(stdout);
+      return !latest.empty();
+    };
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.wait));
+    bool heard = print_table();
+    if (o.watch) {
+      // Until Ctrl-C, or --timeout s if given: a process that stops beating turns silent.
+      const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
+      while (!o.timeout_given || std::chrono::steady_clock::now() < end) {
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+        std::printf("\n");
+        heard = print_table() || heard;
+      }
+    }
+    reader.reset();
+    if (!heard) {
+      std::fprintf(stderr, "crewsim status: no process heard on domain %d (%s)\n", o.config.domain_id,
+                   std::string(VendorName(o.config.vendor)).c_str());
+      return 1;
+    }
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "crewsim status: %s\n", e.what());
     return 2;
   }
 }

@@ -17,6 +17,8 @@ struct CliOptions {
   double rate = 10.0;         ///< --rate: Hz to publish (pub)
   int readers = 0;            ///< --readers: matched readers to wait for before publishing (pub)
   bool quiet = false;         ///< --quiet: count samples without printing them (echo)
+  bool watch = false;         ///< --watch: print the table every second (status)
+  bool timeout_given = false; ///< --timeout was on the command line
 };
 
 /// Parses argv[1..] (argv[0] is the sub-command). Non-option words go to `positional`
