@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "crewsim/msg/race_state.h"
+#include "e2e_harness.h"
 #include "crewsim/msg/status.h"
 #include "crewsim/transport/participant.h"
 
@@ -42,15 +43,8 @@ using std::chrono::seconds;
 
 std::string SessionYaml(int domain) {
   return "session: status\n"
-         "dds: {vendor: fastdds, domain: " + std::to_string(domain) + ", network: loopback}\n"
-         "crews:\n"
-         "  - id: duo\n"
-         "    boat: 2x\n"
-         "    seats:\n"
-         "      - {name: A, height_m: 1.80, mass_kg: 78}\n"
-         "      - {name: B, height_m: 1.88, mass_kg: 86}\n"
-         "races:\n"
-         "  - {id: heat, distance_m: 500, lanes: [duo]}\n";
+         "dds: {vendor: fastdds, domain: " + std::to_string(domain) + ", network: loopback}\n" +
+         std::string(DuoCrewYaml()) + "races:\n  - {id: heat, distance_m: 500, lanes: [duo]}\n";
 }
 
 /// A child process that is always reaped: SIGKILL on destruction if still running.

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -105,6 +106,21 @@ bool WantsHelp(int argc, char** argv) {
   return false;
 }
 
+namespace {
+// The flags of sub-command `cmd` into `o`; on a bad one, says so and gives the usage
+// exit code (2) to return, else nullopt.
+std::optional<int> ParseOrFail(const char* cmd, int argc, char** argv, std::vector<std::string>* positional,
+                               CliOptions* o) {
+  try {
+    *o = ParseCliOptions(argc, argv, positional);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "crewsim %s: %s\n", cmd, e.what());
+    return 2;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
 int RunTopicsCommand(int argc, char** argv) {
   if (WantsHelp(argc, argv)) {
     std::printf("usage: crewsim topics [options]\n\nLists every crewsim topic of a live session with its "
@@ -114,12 +130,7 @@ int RunTopicsCommand(int argc, char** argv) {
     return 0;
   }
   CliOptions o;
-  try {
-    o = ParseCliOptions(argc, argv, nullptr);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "crewsim topics: %s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = ParseOrFail("topics", argc, argv, nullptr, &o)) return *rc;
   try {
     Participant p(o.config);
     std::vector<std::unique_ptr<ErasedReader>> readers;
@@ -229,12 +240,7 @@ int RunStatusCommand(int argc, char** argv) {
     return 0;
   }
   CliOptions o;
-  try {
-    o = ParseCliOptions(argc, argv, nullptr);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "crewsim status: %s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = ParseOrFail("status", argc, argv, nullptr, &o)) return *rc;
   try {
     Participant p(o.config);
     std::mutex mutex;
