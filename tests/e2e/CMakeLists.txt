@@ -12,6 +12,8 @@ foreach(src ${e2e_sources})
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES ENVIRONMENT "CREWSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 180)
 endforeach()
+# White-box unit tests of the apps' internals (status_beacon.h).
+target_include_directories(e2e_test_apps_unit PRIVATE ${PROJECT_SOURCE_DIR}/common/apps/src)
 if(TARGET e2e_test_netns AND TARGET crewsim-dds-tools)
   target_compile_definitions(e2e_test_netns PRIVATE CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")
   add_dependencies(e2e_test_netns crewsim-dds-tools)

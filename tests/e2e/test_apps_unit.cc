@@ -18,6 +18,7 @@
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/util/check.h"
+#include "status_beacon.h"  // common/apps/src (white-box)
 
 #ifndef CREWSIM_EXE
 #error "CREWSIM_EXE must name the crewsim executable"
@@ -272,6 +273,24 @@ TEST(AppsLaunch, RealtimePriorityGoesToEveryProcess) {
   for (const auto& sp : BuildLaunchSpecs(s, lo)) {
     EXPECT_EQ(std::find(sp.argv.begin(), sp.argv.end(), "--realtime"), sp.argv.end()) << sp.name;
   }
+}
+
+TEST(AppsStatusBeacon, ProcessKeyFitsAndStaysDistinct) {
+  EXPECT_EQ(StatusBeacon::ProcessKey("station-duo-1", "vm"), "station-duo-1@vm");
+  const std::string a = StatusBeacon::ProcessKey("station-lightweight-women-quad-1", "rig-pc-club-a");
+  const std::string b = StatusBeacon::ProcessKey("station-lightweight-women-quad-2", "rig-pc-club-a");
+  EXPECT_EQ(a.size(), 32u);  // idl/status.idl: string<32> process
+  EXPECT_EQ(a.substr(0, 23), std::string("station-lightweight-women-quad-1@rig-pc-club-a").substr(0, 23));
+  EXPECT_EQ(a[23], '~');
+  EXPECT_NE(a, b);  // the seats differ only past the cut: the hash keeps them apart
+}
+
+TEST(AppsStatusBeacon, ClipKeepsWholeUtf8Characters) {
+  EXPECT_EQ(StatusBeacon::Clip("abc", 10), "abc");
+  EXPECT_EQ(StatusBeacon::Clip("abcdef", 4), "abcd");
+  EXPECT_EQ(StatusBeacon::Clip("abc\xC3\xA9", 4), "abc");          // e-acute is 2 bytes: not cut in half
+  EXPECT_EQ(StatusBeacon::Clip("ab\xE2\x82\xAC" "d", 4), "ab");    // the euro sign is 3 bytes
+  EXPECT_EQ(StatusBeacon::Clip("ab\xE2\x82\xAC" "d", 5), "ab\xE2\x82\xAC");
 }
 
 TEST(AppsRealtime, SchedFifoIsSetAndUndone) {

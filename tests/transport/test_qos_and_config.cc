@@ -3,9 +3,12 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "crewsim/msg/types.h"
 #include "crewsim/transport/cli_commands.h"
+#include "crewsim/transport/cli_options.h"
 #include "crewsim/transport/participant_config.h"
 #include "crewsim/transport/qos.h"
 #include "crewsim/transport/status.h"
@@ -180,6 +183,38 @@ TEST(TypeRegistry, NamesMatchIdl) {
   EXPECT_STREQ(r.extensibility, "final");
   EXPECT_STREQ(msg::GetTypeInfo(msg::TypeId::kStatus).keys, "process");
   for (msg::TypeId id : msg::AllTypeIds()) EXPECT_EQ(msg::GetTypeInfo(id).id, id);
+}
+
+// The DDS tools' flags: a number flag's value must be a number as a whole (a typo is a
+// usage error naming the flag, not an abort), --watch, and whether --timeout was given.
+TEST(CliOptionsTest, NumbersAndFlags) {
+  auto parse = [](std::vector<std::string> words) {
+    words.insert(words.begin(), "status");
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    return ParseCliOptions(static_cast<int>(argv.size()), argv.data(), nullptr);
+  };
+  const CliOptions o = parse({"--domain", "42", "--wait", "0.5", "--watch", "--timeout", "7"});
+  EXPECT_EQ(o.config.domain_id, 42);
+  EXPECT_DOUBLE_EQ(o.wait, 0.5);
+  EXPECT_TRUE(o.watch);
+  EXPECT_TRUE(o.timeout_given);
+  EXPECT_DOUBLE_EQ(o.timeout, 7.0);
+  EXPECT_FALSE(parse({}).timeout_given);
+  for (const auto& bad : std::vector<std::vector<std::string>>{
+           {"--wait", "abc"}, {"--wait", "2x"}, {"--count", "x"}, {"--domain", "1.5"}, {"--timeout", ""}}) {
+    try {
+      parse(bad);
+      ADD_FAILURE() << bad[0] << " '" << bad[1] << "' accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("option " + bad[0] + " needs a number, got '" + bad[1] + "'"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW(parse({"--wait"}), Error);      // no value
+  EXPECT_THROW(parse({"--bogus"}), Error);     // unknown flag
+  EXPECT_THROW(parse({"stray"}), Error);       // no positional words here
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // The heartbeat every session process publishes on `status` (idl/status.idl;
 // deploy/qos/topics.yaml: reliable, transient local, keep last 1 per process,
-// automatic liveliness with a 3 s lease). A monitoring console (`crewsim echo
-// status`) sees each process's role, pid, state and a short note once a second,
-// sees a clean stop as kProcStopping, and sees a hung or killed process as the
-// loss of its writer's liveliness.
+// automatic liveliness with a 3 s lease). A monitoring console (`crewsim status
+// --watch`, `crewsim echo status`) sees each process's role, pid, state and a short
+// note once a second, sees a clean stop as kProcStopping, and sees a hung or killed
+// process as the loss of its writer's liveliness.
 #pragma once
 
 #include <atomic>

@@ -55,6 +55,23 @@ Qos ObserverQos() {
   return q;
 }
 
+namespace {
+// The whole of `v` as a number (std::stod / stol / stoi accept "2x" and throw
+// std::invalid_argument on "x"); crewsim::Error naming the flag otherwise.
+template <class T, class Conv>
+T ParseNumber(const std::string& flag, const std::string& v, Conv conv) {
+  std::size_t used = 0;
+  T x{};
+  try {
+    x = conv(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  CREWSIM_THROW_UNLESS(!v.empty() && used == v.size(), "option ", flag, " needs a number, got '", v, "'");
+  return x;
+}
+}  // namespace
+
 CliOptions ParseCliOptions(int argc, char** argv, std::vector<std::string>* positional) {
   CliOptions o;
   o.config.vendor = VendorFromEnv();
@@ -65,20 +82,22 @@ CliOptions ParseCliOptions(int argc, char** argv, std::vector<std::string>* posi
       CREWSIM_THROW_UNLESS(i + 1 < argc, "option ", a, " needs a value");
       return argv[++i];
     };
+    auto real = [&] { return ParseNumber<double>(a, value(), [](const std::string& v, std::size_t* n) { return std::stod(v, n); }); };
+    auto integer = [&] { return ParseNumber<long>(a, value(), [](const std::string& v, std::size_t* n) { return std::stol(v, n); }); };
     if (a == "--dds") o.config.vendor = ParseVendor(value());
-    else if (a == "--domain") o.config.domain_id = std::stoi(value());
+    else if (a == "--domain") o.config.domain_id = static_cast<int>(integer());
     else if (a == "--profile") o.config.network_profile = value();
     else if (a == "--partition") o.config.partition = value();
     else if (a == "--server") o.config.discovery_server = value();
     else if (a == "--bind") o.config.tcp_address = value();
-    else if (a == "--count") o.count = std::stol(value());
+    else if (a == "--count") o.count = integer();
     else if (a == "--timeout") {
-      o.timeout = std::stod(value());
+      o.timeout = real();
       o.timeout_given = true;
     }
-    else if (a == "--wait") o.wait = std::stod(value());
-    else if (a == "--rate") o.rate = std::stod(value());
-    else if (a == "--readers") o.readers = std::stoi(value());
+    else if (a == "--wait") o.wait = real();
+    else if (a == "--rate") o.rate = real();
+    else if (a == "--readers") o.readers = static_cast<int>(integer());
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--watch") o.watch = true;
     else if (a.rfind("--", 0) == 0) throw Error(util::StrCat("unknown option ", a));
