@@ -14,6 +14,8 @@
 #include <vector>
 #include <chrono>
 #include <cstdlib>
+#include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -206,6 +208,29 @@ TEST(CycloneBackend, BurstOf10000ReliableKeepAllArrivesWithoutLoss) {
     ASSERT_EQ(got, s) << "sample " << i;
   }
   RecordProperty("reordered_across_instances", std::to_string(st.reordered));
+}
+
+// Cyclone delivers a same-process writer's samples inside its dds_write(); the
+// backend hands those to the reader's own thread, so a callback never runs on the
+// thread of a writer (which holds the writer's lock and may be a real-time loop).
+TEST(CycloneBackend, LocalWriterNeverRunsReaderCallbacksOnItsThread) {
+  Participant pw(Config(212));
+  Participant pr(Config(212));
+  std::mutex mu;
+  std::set<std::thread::id> callback_threads;
+  auto r = pr.create_reader<RowerSample>("cyc_local", ReliableKeepAll(), [&](const RowerSample&) {
+    std::lock_guard<std::mutex> l(mu);
+    callback_threads.insert(std::this_thread::get_id());
+  });
+  auto w = pw.create_writer<RowerSample>("cyc_local", ReliableKeepAll());
+  ASSERT_TRUE(w->wait_for_readers(1, 5s));
+  constexpr int kN = 500;
+  for (int i = 0; i < kN; ++i) w->write(Rower(1, static_cast<uint8_t>(1 + i % 8), i * 0.01));
+  ASSERT_TRUE(r->wait_for_samples(kN, 20s)) << r->status().samples;
+  std::lock_guard<std::mutex> l(mu);
+  EXPECT_FALSE(callback_threads.empty());
+  EXPECT_EQ(callback_threads.count(std::this_thread::get_id()), 0u) << "a reader callback ran inside dds_write()";
+  EXPECT_EQ(r->status().lost, 0u);
 }
 
 TEST(CycloneBackend, SequencesRoundTrip) {

@@ -1,10 +1,12 @@
 // The Cyclone DDS 0.10 backend of crewsim::transport (C API used from C++17).
 // Internal header: services reach it only through Participant / Writer<T> / Reader<T>.
 //
-// Threads: status events come from Cyclone listeners; samples are taken by one
-// thread per reader that waits on a waitset (read condition + a guard condition
-// for shutdown), so user callbacks never run inside Cyclone's receive or a local
-// writer's dds_write() call.
+// Threads: status events come from Cyclone listeners. Samples from other processes
+// are taken in the reader's data listener, on Cyclone's receive thread (as Fast DDS
+// delivers; no hand-over to another thread per sample). Samples that a writer of this
+// process delivers synchronously inside its own dds_write() (LocalWriteScope) are
+// handed to the reader's own thread through a guard condition, so a user callback
+// never runs inside a writer call of ours.
 #pragma once
 
 #include <atomic>
@@ -63,11 +65,15 @@ class CycloneReader final : public ReaderBackend {
 
   /// Called from the Cyclone listener.
   void report(StatusEvent event, int64_t value) const;
+  /// Called from the Cyclone data listener: drains here, or wakes the reader thread
+  /// when inside one of this process's writer calls.
+  void on_data_available();
 
  private:
   void run();
-  /// Takes everything available and delivers it; false when the reader is gone.
-  bool drain(void* neutral);
+  /// Takes everything available and delivers it (drain_mutex_ held); false when the
+  /// reader is gone.
+  bool drain();
 
   const msg::cyclonedds::TypeOps& ops_;
   const msg::TypeInfo& info_;
@@ -75,9 +81,11 @@ class CycloneReader final : public ReaderBackend {
   ReaderSink sink_;
   dds_entity_t reader_ = 0;
   dds_entity_t waitset_ = 0;
-  dds_entity_t read_cond_ = 0;
+  dds_entity_t wake_cond_ = 0;  ///< set by the listener for a local writer's samples
   dds_entity_t stop_cond_ = 0;
   std::atomic<bool> stop_{false};
+  std::mutex drain_mutex_;      ///< one drain at a time (listener or reader thread)
+  std::unique_ptr<void, void (*)(void*)> neutral_;  ///< reused for every delivery
   std::thread thread_;
 };
 

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <mutex>
 
 #include "cyclone_entities.h"
 #include "cyclone_qos.h"
@@ -20,6 +21,7 @@ void OnRequestedDeadlineMissed(dds_entity_t, const dds_requested_deadline_missed
 void OnLivelinessChanged(dds_entity_t, const dds_liveliness_changed_status_t st, void* arg) {
   Self(arg)->report(StatusEvent::kLivelinessChanged, st.alive_count);
 }
+void OnDataAvailable(dds_entity_t, void* arg) { Self(arg)->on_data_available(); }
 
 constexpr uint32_t kTakeBatch = 256;  ///< samples per dds_take (loaned)
 
@@ -31,38 +33,52 @@ CycloneReader::CycloneReader(dds_entity_t participant, dds_entity_t subscriber, 
     : ops_(msg::cyclonedds::GetTypeOps(type)),
       info_(msg::GetTypeInfo(type)),
       topic_name_(topic_name),
-      sink_(std::move(sink)) {
+      sink_(std::move(sink)),
+      neutral_(info_.new_sample(), info_.delete_sample) {
   QosPtr q = MakeEntityQos(qos);
   dds_listener_t* l = dds_create_listener(this);
   dds_lset_subscription_matched(l, OnSubscriptionMatched);
   dds_lset_requested_deadline_missed(l, OnRequestedDeadlineMissed);
   dds_lset_liveliness_changed(l, OnLivelinessChanged);
   reader_ = dds_create_reader(subscriber, topic, q.get(), l);
-  dds_delete_listener(l);
   CheckRc(reader_, "dds_create_reader('", topic_name_, "')");
   try {
     waitset_ = CheckRc(dds_create_waitset(participant), "dds_create_waitset");
-    read_cond_ = CheckRc(dds_create_readcondition(reader_, DDS_ANY_STATE), "dds_create_readcondition");
+    wake_cond_ = CheckRc(dds_create_guardcondition(participant), "dds_create_guardcondition");
     stop_cond_ = CheckRc(dds_create_guardcondition(participant), "dds_create_guardcondition");
-    CheckRc(dds_waitset_attach(waitset_, read_cond_, read_cond_), "dds_waitset_attach");
+    CheckRc(dds_waitset_attach(waitset_, wake_cond_, wake_cond_), "dds_waitset_attach");
     CheckRc(dds_waitset_attach(waitset_, stop_cond_, stop_cond_), "dds_waitset_attach");
+    thread_ = std::thread([this] { run(); });
+    // Only now, with everything in place, the data listener; then one drain on the
+    // reader thread for what arrived before it (durable samples, early data).
+    dds_lset_data_available(l, OnDataAvailable);
+    CheckRc(dds_set_listener(reader_, l), "dds_set_listener('", topic_name_, "')");
+    CheckRc(dds_set_guardcondition(wake_cond_, true), "dds_set_guardcondition");
   } catch (...) {
+    dds_delete_listener(l);
+    if (thread_.joinable()) {
+      stop_ = true;
+      dds_set_guardcondition(stop_cond_, true);
+      thread_.join();
+    }
     dds_delete(waitset_);
+    dds_delete(wake_cond_);
     dds_delete(stop_cond_);
     dds_delete(reader_);
     throw;
   }
-  thread_ = std::thread([this] { run(); });
+  dds_delete_listener(l);
 }
 
 CycloneReader::~CycloneReader() {
-  dds_set_listener(reader_, nullptr);  // no status events from here on (waits for one in progress)
+  dds_set_listener(reader_, nullptr);  // no listener call from here on (waits for one in progress)
   stop_ = true;
   dds_set_guardcondition(stop_cond_, true);
   if (thread_.joinable()) thread_.join();
   dds_delete(waitset_);
+  dds_delete(wake_cond_);
   dds_delete(stop_cond_);
-  dds_delete(reader_);  // also deletes read_cond_; waits for listener callbacks in progress
+  dds_delete(reader_);
 }
 
 void CycloneReader::report(StatusEvent event, int64_t value) const {
@@ -76,7 +92,8 @@ int CycloneReader::matched_writers() const {
   return static_cast<int>(st.current_count);
 }
 
-bool CycloneReader::drain(void* neutral) {
+bool CycloneReader::drain() {
+  void* neutral = neutral_.get();
   for (;;) {
     void* samples[kTakeBatch] = {};
     dds_sample_info_t infos[kTakeBatch];
@@ -98,7 +115,7 @@ bool CycloneReader::drain(void* neutral) {
         ops_.from_vendor(samples[i], neutral);
         if (sink_.on_sample) sink_.on_sample(neutral);
       } catch (const std::exception& e) {
-        // A callback must not kill the reader thread: report and keep going.
+        // A callback must not kill the thread it runs on: report and keep going.
         std::fprintf(stderr, "crewsim cyclonedds reader '%s': %s\n", topic_name_.c_str(), e.what());
       }
     }
@@ -107,14 +124,24 @@ bool CycloneReader::drain(void* neutral) {
   }
 }
 
+void CycloneReader::on_data_available() {
+  if (LocalWriteScope::active()) {  // inside our own dds_write(): not on the writer's thread
+    dds_set_guardcondition(wake_cond_, true);
+    return;
+  }
+  std::lock_guard<std::mutex> lock(drain_mutex_);
+  if (!stop_) drain();
+}
+
 void CycloneReader::run() {
-  // One neutral sample reused for every delivery (valid only during on_sample).
-  std::unique_ptr<void, void (*)(void*)> neutral(info_.new_sample(), info_.delete_sample);
   while (!stop_) {
     dds_attach_t triggered[2];
     const dds_return_t n = dds_waitset_wait(waitset_, triggered, 2, DDS_INFINITY);
     if (n < 0 || stop_) return;  // the waitset is gone (participant deleted) or stopping
-    if (!drain(neutral.get())) return;
+    bool woken = false;
+    dds_take_guardcondition(wake_cond_, &woken);
+    std::lock_guard<std::mutex> lock(drain_mutex_);
+    if (!drain()) return;
   }
 }
 

@@ -23,6 +23,25 @@ int32_t CheckRc(int32_t rc, const Args&... what) {
 /// a Cyclone duration in ns.
 dds_duration_t ToDuration(double seconds);
 
+/// Marks this thread as inside one of our own Cyclone writer calls (create, write,
+/// dispose, delete). Cyclone delivers to a reader of the same process synchronously
+/// inside those calls, so a reader's data listener that sees the mark hands the take
+/// to the reader's own thread instead of running user callbacks on the writer's.
+class LocalWriteScope {
+ public:
+  LocalWriteScope() { ++depth(); }
+  ~LocalWriteScope() { --depth(); }
+  LocalWriteScope(const LocalWriteScope&) = delete;
+  LocalWriteScope& operator=(const LocalWriteScope&) = delete;
+  static bool active() { return depth() > 0; }
+
+ private:
+  static int& depth() {
+    thread_local int d = 0;
+    return d;
+  }
+};
+
 /// Owns a dds_qos_t.
 struct QosDeleter {
   void operator()(dds_qos_t* q) const { dds_delete_qos(q); }

@@ -45,7 +45,10 @@ CycloneWriter::CycloneWriter(dds_entity_t participant, dds_entity_t publisher, d
   dds_lset_publication_matched(l, OnPublicationMatched);
   dds_lset_offered_deadline_missed(l, OnOfferedDeadlineMissed);
   dds_lset_liveliness_lost(l, OnLivelinessLost);
-  writer_ = dds_create_writer(publisher, topic, q.get(), l);
+  {
+    const LocalWriteScope local;  // durable samples may reach a local reader right here
+    writer_ = dds_create_writer(publisher, topic, q.get(), l);
+  }
   dds_delete_listener(l);
   CheckRc(writer_, "dds_create_writer('", topic_name_, "')");
 }
@@ -54,6 +57,7 @@ CycloneWriter::~CycloneWriter() {
   // Detach the listener first (waits for a callback in progress), so no status event
   // reaches the neutral WriterBase while it is being destroyed; then delete.
   dds_set_listener(writer_, nullptr);
+  const LocalWriteScope local;  // unregistering delivers to local readers
   dds_delete(writer_);
 }
 
@@ -65,7 +69,11 @@ void CycloneWriter::write(const void* neutral_sample) {
   std::lock_guard<std::mutex> lock(mutex_);
   VendorSampleGuard guard{ops_, vendor_};
   ops_.to_vendor(neutral_sample, vendor_);
-  const dds_return_t rc = dds_write(writer_, vendor_);
+  dds_return_t rc = 0;
+  {
+    const LocalWriteScope local;
+    rc = dds_write(writer_, vendor_);
+  }
   if (rc == DDS_RETCODE_TIMEOUT) {
     throw Error(util::StrCat("Cyclone DDS: write on '", topic_name_, "' timed out after ",
                              kMaxBlockingTime,
@@ -78,6 +86,7 @@ void CycloneWriter::dispose(const void* neutral_sample) {
   std::lock_guard<std::mutex> lock(mutex_);
   VendorSampleGuard guard{ops_, vendor_};
   ops_.to_vendor(neutral_sample, vendor_);
+  const LocalWriteScope local;
   CheckRc(dds_dispose(writer_, vendor_), "dds_dispose('", topic_name_, "')");
 }
 
