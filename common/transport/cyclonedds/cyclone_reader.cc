@@ -41,6 +41,7 @@ CycloneReader::CycloneReader(dds_entity_t participant, dds_entity_t subscriber, 
   dds_lset_requested_deadline_missed(l, OnRequestedDeadlineMissed);
   dds_lset_liveliness_changed(l, OnLivelinessChanged);
   reader_ = dds_create_reader(subscriber, topic, q.get(), l);
+  if (reader_ < 0) dds_delete_listener(l);
   CheckRc(reader_, "dds_create_reader('", topic_name_, "')");
   try {
     waitset_ = CheckRc(dds_create_waitset(participant), "dds_create_waitset");
