@@ -181,7 +181,7 @@ void CheckHeartbeatAndLiveliness(transport::Vendor vendor, int domain) {
                                   " --wait 2 --watch --timeout 7 2>&1";
   FILE* console = ::popen(console_cmd.c_str(), "r");
   ASSERT_NE(console, nullptr);
-  std::this_thread::sleep_for(seconds(3));  // its first table has the running station
+  std::this_thread::sleep_for(seconds(4));  // its first tables (after 2 s, then each second) have the running station
 
   // Hung: no heartbeat and, within the 3 s lease (plus slack for a loaded host),
   // not alive.
