@@ -101,6 +101,7 @@ int RaceApp::Run() {
   std::vector<Report> batch;
   const std::int64_t period = static_cast<std::int64_t>(1e9 / (s.rates.race_state_hz * o_.speed));
   std::int64_t next_pub = transport::NowNs();
+  constexpr std::int64_t kPollNs = 10'000'000;  // at most 100 wake-ups a second
   std::uint64_t unknown_reports = 0;
   std::map<std::uint32_t, std::uint64_t> reports;  // per DDS boat number
   while (!stopping()) {
@@ -146,7 +147,9 @@ int RaceApp::Run() {
       publish(now);
       next_pub += period;
     }
-    SleepUntilNs(transport::NowNs() + 2'000'000, this);
+    // Reports carry their own race time, so the finish times do not depend on this
+    // loop's pace; it only bounds how late a phase change or the end is noticed.
+    SleepUntilNs(std::min(next_pub, transport::NowNs() + kPollNs), this);
   }
   const double now = now_s();
   publish(now);
