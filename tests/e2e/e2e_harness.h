@@ -50,6 +50,7 @@ struct SessionRun {
   std::vector<std::string> lines;  ///< "name | line" of every child
   std::vector<msg::RowerSample> samples;
   std::vector<msg::BoatState> states;
+  std::vector<std::int64_t> state_arrival_ns;  ///< the recorder's clock at each of `states`
   std::vector<msg::SeatLoads> loads;
   std::vector<msg::RaceState> races;
   std::vector<msg::Status> statuses;  ///< every process's heartbeats, in arrival order
@@ -132,6 +133,7 @@ inline SessionRun RunSession(const std::string& tag, const std::string& yaml, in
   auto bs = p->create_reader<msg::BoatState>([&](const msg::BoatState& m) {
     std::lock_guard<std::mutex> l(mu);
     run.states.push_back(m);
+    run.state_arrival_ns.push_back(transport::NowNs());
   });
   auto sl = p->create_reader<msg::SeatLoads>([&](const msg::SeatLoads& m) {
     std::lock_guard<std::mutex> l(mu);

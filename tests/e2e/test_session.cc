@@ -40,6 +40,32 @@ std::string SessionYaml(int domain) {
 // be several percent.
 constexpr double kFinishRelTol = 0.01;
 
+// The integrator releases a state as soon as both seats' samples are in, not when the
+// jitter delay (the harness's 100 ms) runs out: a state's age at the recorder (arrival
+// minus the wall time of its race time) is then one sample period plus the pipeline,
+// about 11 ms. A functional check of the release path with a wide margin, not a
+// latency target (docs/benchmarks.md has those): the median age must be under half the
+// jitter delay.
+void ExpectStatesReleasedBySamples(const SessionRun& run, const std::string& crew) {
+  const msg::RaceState* r = run.FinalRace();
+  ASSERT_NE(r, nullptr);
+  ASSERT_NE(r->t_start_ns, 0);
+  const auto* c = run.session.FindCrew(crew);
+  ASSERT_NE(c, nullptr);
+  std::vector<double> ages_s;
+  for (std::size_t i = 0; i < run.states.size(); ++i) {
+    const msg::BoatState& b = run.states[i];
+    if (b.boat_id != static_cast<std::uint32_t>(c->number) || b.t <= 1.0) continue;  // racing, past the start
+    ages_s.push_back(static_cast<double>(run.state_arrival_ns[i] - r->t_start_ns) * 1e-9 - b.t);
+  }
+  ASSERT_GT(ages_s.size(), 500u);
+  std::nth_element(ages_s.begin(), ages_s.begin() + ages_s.size() / 2, ages_s.end());
+  const double median_s = ages_s[ages_s.size() / 2];
+  std::printf("%s: boat state age at the recorder, median %.1f ms over %zu states\n", crew.c_str(), 1e3 * median_s,
+              ages_s.size());
+  EXPECT_LT(median_s, 0.05);
+}
+
 void CheckRun(const SessionRun& run, const std::string& tag) {
   EXPECT_FALSE(run.timed_out);
   EXPECT_EQ(run.exit_code, 0);
@@ -75,6 +101,7 @@ void CheckRun(const SessionRun& run, const std::string& tag) {
   EXPECT_EQ(run.Counter("integrator/duo", "rejected_invalid"), 0);
   EXPECT_GT(run.Counter("integrator/duo", "accepted"), 2000);
   ExpectLoadsForEverySeat(run, "duo");
+  ExpectStatesReleasedBySamples(run, "duo");
 }
 
 TEST(E2eSession, FastDds) {

@@ -1,8 +1,14 @@
 // IntegratorApp: one or more crew boats over DDS, one participant (apps.h).
 //
-// Wakes on every rower sample (and at least every millisecond of session time for the
-// jitter-delay bound and the held state before the start), so a boat state leaves as
-// soon as the samples that complete it are in (IntegratorOptions::release_early).
+// The reader's callback queues each rower sample for its crew and wakes the loop only
+// when the sample moves the crew's slowest reporting seat forward (SeatClock): that is
+// when a boat state can be released early (IntegratorOptions::release_early), once a
+// round of samples at the station rate, not once per sample. The loop integrates (the
+// DDS receive thread stays free to read its socket), and otherwise sleeps until the
+// next thing due without a sample: a state on the jitter delay
+// (IntegratorCore::NextDeadline), the stations' copy of a state, a held state before
+// the start (once per state period), or the stop flag (every 100 ms).
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstdio>
@@ -16,6 +22,7 @@
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/util/check.h"
+#include "seat_clock.h"
 #include "status_beacon.h"
 
 namespace crewsim::apps {
@@ -34,11 +41,12 @@ struct Lane {
   int n_seats = 0;
   double distance_m = 0.0;
   std::unique_ptr<session::IntegratorCore> core;
-  std::int64_t t0 = 0;         // start signal, ns (0: not heard)
+  std::int64_t t0 = 0;         // start signal, ns (0: not heard); set by the loop under mu
   std::int64_t next_held = 0;  // next held state before the start, ns
   bool announced = false, running = false, reported = false;
   std::uint64_t after_finish = 0, before_start = 0;
-  std::vector<session::RowerSampleOut> inbox, batch;
+  SeatClock seat_clock;                                // callback only
+  std::vector<session::RowerSampleOut> inbox, batch;  // inbox: callback -> loop
 };
 
 // What the status heartbeat says, summed over the crews by the loop after each pass
@@ -128,6 +136,12 @@ int IntegratorApp::Run() {
   std::vector<msg::BoatState> feedback_due;
   std::int64_t feedback_at_ns = 0;
 
+  // The lanes' inboxes and seat clocks are shared by the sample callback (a DDS receive
+  // thread) and the loop, under mu; the cores and feedback_due are the loop's.
+  std::mutex mu;
+  std::condition_variable cv;  // the loop's sleep
+  bool pending = false;        // a sample may release a state
+
   std::vector<std::unique_ptr<Lane>> lanes;
   std::map<std::uint32_t, Lane*> by_boat;
   for (const std::string& id : ids) {
@@ -148,6 +162,7 @@ int IntegratorApp::Run() {
     io.output_rate_hz = s.rates.boat_state_hz;
     io.distance_m = rp->distance_m + kRunOutM;
     if (o_.jitter_delay_s >= 0.0) io.jitter_delay_s = o_.jitter_delay_s;
+    l.seat_clock = SeatClock(io.live.timeout_s);
     session::IntegratorSinks sinks;
     const std::uint32_t boat = l.boat;
     // Displays and race control now; the stations' copy a tick later (deploy/qos/topics.yaml).
@@ -164,77 +179,96 @@ int IntegratorApp::Run() {
     lanes.push_back(std::move(lane));
   }
 
-  std::mutex mu;
-  std::condition_variable cv;
-  bool pending = false;
+  RaceWatch watch(p);
+  const double held_dt = 1.0 / s.rates.boat_state_hz;
+  const std::int64_t held_ns = static_cast<std::int64_t>(held_dt / o_.speed * 1e9);
+  // Moves one lane on to wall time `wall` with the samples of its batch.
+  auto step = [&](Lane& l, std::int64_t wall) {
+    if (l.t0 == 0) {  // the race has not been started: nothing to row yet
+      l.before_start += l.batch.size();
+      return;
+    }
+    const double now = SessionClock{l.t0, o_.speed}.At(wall);
+    if (now < 0.0) {  // held at the start line until the start signal
+      l.before_start += l.batch.size();
+      if (wall >= l.next_held) {
+        state_w->write(HeldBoatState(now, l.boat, l.n_seats));
+        l.next_held = wall + held_ns;
+      }
+      return;
+    }
+    if (!l.announced) {
+      l.announced = l.running = true;
+      LogLine(role, "racing " + l.crew + ": " + std::to_string(l.n_seats) + " seats, " +
+                        std::to_string(l.distance_m) + " m");
+    }
+    if (!l.running) {  // the boat is home: nothing to integrate
+      l.after_finish += l.batch.size();
+      return;
+    }
+    for (const auto& smp : l.batch) l.core->OnRowerSample(smp);
+    l.running = l.core->Tick(now);
+    if (!l.running && !l.reported) {
+      l.reported = true;
+      LogLine(role, l.crew + ": run-out done (" + std::to_string(kRunOutM) + " m past the line) at t = " +
+                        std::to_string(l.core->last_state().t) + " s");
+    }
+  };
   auto samples_r = p.create_reader<msg::RowerSample>([&](const msg::RowerSample& m) {
     const auto it = by_boat.find(m.boat_id);
     if (it == by_boat.end()) return;  // another process's crew
+    Lane& l = *it->second;
+    bool wake = false;
     {
       std::lock_guard<std::mutex> lock(mu);
-      it->second->inbox.push_back(FromMsg(m, it->second->crew));
-      pending = true;
+      l.inbox.push_back(FromMsg(m, l.crew));
+      if (l.t0 != 0) {
+        wake = l.seat_clock.Advance(static_cast<int>(m.seat), m.t, SessionClock{l.t0, o_.speed}.Now(), l.n_seats);
+        pending = pending || wake;
+      }
     }
-    cv.notify_one();
+    if (wake) cv.notify_one();
   });
-  RaceWatch watch(p);
   Heartbeat hb;
   const std::string crews_note = ids.size() == 1 ? ids[0] : std::to_string(ids.size()) + " crews";
   StatusBeacon beacon(p, name, "integrator", [&hb, &crews_note] { return hb.Note(crews_note); });
 
-  const double held_dt = 1.0 / s.rates.boat_state_hz;
-  const std::int64_t held_ns = static_cast<std::int64_t>(held_dt / o_.speed * 1e9);
+  constexpr std::int64_t kMinSleepNs = 100'000;       // a deadline just past: look again shortly, do not spin
+  constexpr std::int64_t kStopCheckNs = 100'000'000;  // the stop flag, when nothing else is due
+  std::unique_lock<std::mutex> lock(mu);
   while (!stopping()) {
-    {
-      std::unique_lock<std::mutex> lock(mu);
-      if (!pending) cv.wait_for(lock, std::chrono::nanoseconds(tick_ns));
-      pending = false;
-      for (auto& l : lanes) l->batch.swap(l->inbox);
+    pending = false;
+    for (auto& l : lanes) {
+      if (l->t0 == 0) l->t0 = watch.t_start_ns(l->race);  // read by the callback: set under mu
+      l->batch.swap(l->inbox);
     }
+    lock.unlock();  // the callback queues while the loop integrates
     const std::int64_t wall = transport::NowNs();
+    std::int64_t wake = wall + kStopCheckNs;
     for (auto& lp : lanes) {
       Lane& l = *lp;
-      if (l.t0 == 0) l.t0 = watch.t_start_ns(l.race);
-      if (l.t0 == 0) {  // the race has not been started: nothing to row yet
-        l.before_start += l.batch.size();
-        l.batch.clear();
-        continue;
-      }
-      const SessionClock clock{l.t0, o_.speed};
-      const double now = clock.Now();
-      if (now < 0.0) {  // held at the start line until the start signal
-        l.before_start += l.batch.size();
-        l.batch.clear();
-        if (wall >= l.next_held) {
-          state_w->write(HeldBoatState(now, l.boat, l.n_seats));
-          l.next_held = wall + held_ns;
-        }
-        continue;
-      }
-      if (!l.announced) {
-        l.announced = l.running = true;
-        LogLine(role, "racing " + l.crew + ": " + std::to_string(l.n_seats) + " seats, " +
-                          std::to_string(l.distance_m) + " m");
-      }
-      if (l.running) {
-        for (const auto& smp : l.batch) l.core->OnRowerSample(smp);
-        l.running = l.core->Tick(now);
-        if (!l.running && !l.reported) {
-          l.reported = true;
-          LogLine(role, l.crew + ": run-out done (" + std::to_string(kRunOutM) + " m past the line) at t = " +
-                            std::to_string(l.core->last_state().t) + " s");
-        }
-      } else {
-        l.after_finish += l.batch.size();  // the boat is home: nothing to integrate
-      }
+      step(l, wall);
       l.batch.clear();
+      if (!l.announced) {
+        wake = std::min(wake, wall + held_ns);  // the start signal, the held states
+      } else if (l.running) {
+        wake = std::min(wake, SessionClock{l.t0, o_.speed}.WallNs(l.core->NextDeadline()));
+      }
     }
     beacon.SetState(hb.Update(lanes));
-    if (!feedback_due.empty() && transport::NowNs() >= feedback_at_ns) {
-      for (const auto& m : feedback_due) feedback_w->write(m);
-      feedback_due.clear();
+    if (!feedback_due.empty()) {
+      if (transport::NowNs() >= feedback_at_ns) {
+        for (const auto& m : feedback_due) feedback_w->write(m);
+        feedback_due.clear();
+      } else {
+        wake = std::min(wake, feedback_at_ns);
+      }
     }
+    const std::int64_t sleep_ns = std::max(wake - transport::NowNs(), kMinSleepNs);
+    lock.lock();
+    if (!pending) cv.wait_for(lock, std::chrono::nanoseconds(sleep_ns));
   }
+  lock.unlock();
   samples_r.reset();  // no callback may touch the lanes from here on
   for (const auto& l : lanes) PrintCounters(*l);
   std::fflush(stdout);

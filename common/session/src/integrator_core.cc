@@ -97,6 +97,12 @@ IntegratorCore::~IntegratorCore() = default;
 
 double IntegratorCore::integrated_time() const { return sim_ ? sim_->time() : 0.0; }
 
+double IntegratorCore::NextDeadline() const {
+  const double h = 1.0 / opt_.output_rate_hz;
+  const double next = (std::floor(integrated_time() / h + 1e-9) + 1.0) * h;
+  return next + opt_.jitter_delay_s;
+}
+
 std::uint64_t IntegratorCore::owner(int seat) const {
   return seats_.at(static_cast<std::size_t>(seat - 1)).owner;
 }

@@ -134,6 +134,10 @@ class IntegratorCore {
   bool Tick(double now);
   /// Where Tick(now) would integrate to.
   double TargetTime(double now) const;
+  /// The latest session time at which Tick must run for the next output to leave
+  /// when no sample releases it first: the next output time after integrated_time()
+  /// plus jitter_delay_s (a caller that ticks on every sample sleeps until then).
+  double NextDeadline() const;
 
   double integrated_time() const;
   const IntegratorCounters& counters() const { return counters_; }
