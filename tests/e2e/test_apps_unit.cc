@@ -310,13 +310,10 @@ TEST(AppsRealtime, SchedFifoIsSetAndUndone) {
   EXPECT_THROW(SetRealtimePriority(100, &why), Error);
 }
 
-}  // namespace
-}  // namespace crewsim::apps
-
 // The integrator's loop is woken when the slowest reporting seat moves on: once per
 // round of a crew's samples, whatever order the seats arrive in.
 TEST(AppsSeatClock, WakesOncePerRoundWhenTheSlowestSeatMovesOn) {
-  crewsim::apps::SeatClock c;
+  SeatClock c;
   const int n = 4;
   int wakes = 0;
   for (int k = 1; k <= 50; ++k) {
@@ -332,7 +329,7 @@ TEST(AppsSeatClock, WakesOncePerRoundWhenTheSlowestSeatMovesOn) {
 }
 
 TEST(AppsSeatClock, SilentSeatHoldsTheWakeUpsOnlyForThePresenceTimeout) {
-  crewsim::apps::SeatClock c(0.25);
+  SeatClock c(0.25);
   const int n = 2;
   double t = 0.01;
   c.Advance(1, t, t, n);
@@ -355,7 +352,7 @@ TEST(AppsSeatClock, SilentSeatHoldsTheWakeUpsOnlyForThePresenceTimeout) {
 }
 
 TEST(AppsSeatClock, GarbageTimesAndForeignSeatsAreLeftOut) {
-  crewsim::apps::SeatClock c;
+  SeatClock c;
   const int n = 2;
   EXPECT_FALSE(c.Advance(0, 0.01, 0.01, n));   // seats are 1-based
   EXPECT_FALSE(c.Advance(3, 0.01, 0.01, n));   // not in this boat
@@ -368,3 +365,6 @@ TEST(AppsSeatClock, GarbageTimesAndForeignSeatsAreLeftOut) {
   EXPECT_FALSE(c.Advance(1, 0.03, 0.03, n));
   EXPECT_TRUE(c.Advance(2, 0.03, 0.03, n));
 }
+
+}  // namespace
+}  // namespace crewsim::apps

@@ -136,7 +136,8 @@ class IntegratorCore {
   double TargetTime(double now) const;
   /// The latest session time at which Tick must run for the next output to leave
   /// when no sample releases it first: the next output time after integrated_time()
-  /// plus jitter_delay_s (a caller that ticks on every sample sleeps until then).
+  /// plus jitter_delay_s (a caller that ticks only when samples may release a state
+  /// sleeps until then).
   double NextDeadline() const;
 
   double integrated_time() const;
