@@ -147,5 +147,66 @@ TEST(E2eFaults, SilentSeatReturnsAndLateJoiner) {
   EXPECT_TRUE(s2_back);
 }
 
+// A rig PC losing power mid-race: seat 1's station kills itself with SIGKILL at race time
+// 3 s (no goodbye; its participant just stops) and the rig's operator starts a new station
+// for the seat 2 s later, as `sh` does here. The boat keeps going with seat 1 rowed as a
+// passive body; the new station, a new writer, takes the seat over once the dead one has
+// been silent for claim_release_s; the race finishes with nothing lost from any writer.
+void CheckCrashAndRestart(transport::Vendor vendor, int domain) {
+  std::string yaml = SessionYaml(domain);
+  const std::string fast = "vendor: fastdds";
+  yaml.replace(yaml.find(fast), fast.size(), "vendor: " + std::string(transport::VendorName(vendor)));
+  const SessionRun run = RunSession("crash", yaml, domain, vendor, [](std::vector<race::ProcessSpec>& specs) {
+    for (auto& s : specs) {
+      if (s.name != "station/duo/1") continue;
+      std::vector<std::string> argv = {"/bin/sh", "-c", "\"$0\" \"$@\" --crash-at 3; sleep 2; exec \"$0\" \"$@\""};
+      argv.insert(argv.end(), s.argv.begin(), s.argv.end());
+      s.argv = argv;
+    }
+  });
+  ExpectFinished(run);
+  EXPECT_FALSE(run.Lines("station/duo/1", "crashing (SIGKILL) at t = 3").empty());
+  EXPECT_EQ(run.Lines("station/duo/1", "start signal heard").size(), 2u);  // the dead one and its successor
+  EXPECT_TRUE(Logged(run, "seat 1 silent since"));
+  EXPECT_TRUE(Logged(run, "seat 1 taken over by station"));
+  EXPECT_TRUE(Logged(run, "seat 1 is back"));
+  EXPECT_EQ(run.Counter("integrator/duo", "seat_absences"), 1);
+  EXPECT_EQ(run.Counter("integrator/duo", "seat_returns"), 1);
+  EXPECT_EQ(run.Counter("integrator/duo", "seats_present"), 2);
+  EXPECT_EQ(run.Counter("integrator/duo", "rejected_duplicate_station"), 0);
+  // The successor joined the race where it was: nothing it had due before was sent (the
+  // integrator would reject it as time going backwards, or drop it as late).
+  EXPECT_FALSE(run.Lines("station/duo/1", "joined the race at t = ").empty());
+  EXPECT_GT(run.Counter("station/duo/1", "skipped_before_join"), 400);
+  EXPECT_EQ(run.Counter("integrator/duo", "rejected_invalid"), 0);
+  // Two writers published seat 1, one after the other: their samples do not overlap in
+  // race time, and the boat states show the seat absent in between and present after.
+  std::map<std::uint64_t, std::pair<double, double>> seat1_span;  // writer -> first, last t
+  for (const auto& m : run.samples) {
+    if (m.seat != 1) continue;
+    auto [it, fresh] = seat1_span.try_emplace(m.header.writer_id, m.t, m.t);
+    if (!fresh) it->second = {std::min(it->second.first, m.t), std::max(it->second.second, m.t)};
+  }
+  ASSERT_EQ(seat1_span.size(), 2u);
+  auto first = seat1_span.begin()->second, second = std::next(seat1_span.begin())->second;
+  if (second.first < first.first) std::swap(first, second);
+  EXPECT_LT(first.second, 3.0 + 1e-9);
+  EXPECT_GT(second.first, first.second + 2.0);  // the restart took at least the sleep
+  bool absent = false, back = false;
+  for (const auto& b : run.states) {
+    if (b.boat_id != 1 || b.seat_count != 2) continue;
+    if (b.t > first.second + 0.5 && b.t < second.first && !b.seat_present[0]) absent = true;
+    if (b.t > second.first + 0.5 && b.seat_present[0] && b.seat_present[1]) back = true;
+  }
+  EXPECT_TRUE(absent);
+  EXPECT_TRUE(back);
+  ExpectLoadsForEverySeat(run, "duo");
+}
+
+TEST(E2eFaults, StationCrashesAndIsRestartedFastDds) { CheckCrashAndRestart(transport::Vendor::kFastDds, 171); }
+TEST(E2eFaults, StationCrashesAndIsRestartedCycloneDds) {
+  CheckCrashAndRestart(transport::Vendor::kCycloneDds, 172);
+}
+
 }  // namespace
 }  // namespace crewsim::e2e

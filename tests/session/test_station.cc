@@ -132,6 +132,31 @@ TEST(Station, DecimatesFasterSourceToRate) {
   EXPECT_EQ(st.counters().decimated, 899u);
 }
 
+TEST(Station, JoiningLateSkipsWhatWasDueAndNumbersFromOne) {
+  // A synthetic rower's station restarted at t = 5 s: nothing due before is published,
+  // the first published sample is the first after 5 s and has seq 1, the rate holds.
+  auto src = std::make_unique<SyntheticStationSource>(physics::SyntheticRowerParams{},
+                                                      physics::SyntheticRowerRig{}, SyntheticSourceOptions{});
+  StationOptions opt;
+  opt.rate_hz = 100.0;
+  StationCore st(std::move(src), opt);
+  st.SetBoatSpeed(4.0);
+  const int skipped = st.SkipUntil(5.0);
+  EXPECT_GE(skipped, 500);  // t = 0 (or 0.01) .. 5.00 at 100 Hz
+  EXPECT_LE(skipped, 501);
+  EXPECT_EQ(st.counters().skipped_before_join, static_cast<std::uint64_t>(skipped));
+  EXPECT_EQ(st.counters().emitted, 0u);
+  std::vector<RowerSampleOut> out;
+  st.Poll(8.0, [&](const RowerSampleOut& s) { out.push_back(s); });
+  ASSERT_EQ(out.size(), 300u);
+  EXPECT_EQ(out.front().seq, 1u);
+  EXPECT_NEAR(out.front().t, 5.01, 1e-9);
+  EXPECT_EQ(out.back().seq, 300u);
+  EXPECT_NEAR(out.back().t, 8.0, 1e-9);
+  EXPECT_EQ(st.counters().emitted, 300u);
+  EXPECT_EQ(st.counters().rejected.total(), 0u);
+}
+
 TEST(Station, FlywheelSpeedBecomesHandForce) {
   // Steady flywheel speed w: F = tau1 tau2 eta_t c_q w^2 / r (eq. 2, 7, theta_ddot = 0).
   const physics::PddParams pdd = physics::MakePdd(physics::PddFlywheel::kConcept2, 5);

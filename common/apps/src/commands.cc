@@ -157,10 +157,12 @@ int RunStationCommand(int argc, char** argv) {
                                    kCommonHelp +
                                    "  --silent-at T --silent-for D  test fault: publish nothing for D s from race time T\n"
                                    "  --garbage-at T  test fault: publish NaN, out-of-range, backwards samples at T\n"
+                                   "  --crash-at T    test fault: die of SIGKILL at race time T (no goodbye, no DDS\n"
+                                   "                  clean-up), as a rig PC losing power\n"
                                    "  --write-log FILE  at the end, one CSV line per published sample:\n"
                                    "                  seq,t_s,t_source_ns (when each sample left this station)\n";
   return Guard("station", usage.c_str(), argc, argv,
-               With({"crew", "seat", "silent-at", "silent-for", "garbage-at", "write-log"}),
+               With({"crew", "seat", "silent-at", "silent-for", "garbage-at", "crash-at", "write-log"}),
                [&](const Parsed& p) {
                  AppOptions o = Common(p);
                  if (Str(p, "crew").empty()) throw Usage("--crew ID is required");
@@ -169,6 +171,7 @@ int RunStationCommand(int argc, char** argv) {
                  f.silent_at = Number(p, "silent-at", -1.0);
                  f.silent_for = Number(p, "silent-for", 0.0);
                  f.garbage_at = Number(p, "garbage-at", -1.0);
+                 f.crash_at = Number(p, "crash-at", -1.0);
                  StationApp app(o, Str(p, "crew"), static_cast<int>(Number(p, "seat", 1)), f, Str(p, "write-log"));
                  return RunApp(app, "station", o);
                });

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -127,11 +128,28 @@ int StationApp::Run() {
   if (t0 == 0) return 0;
   const SessionClock clock{t0, o_.speed};
   LogLine(role, "start signal heard; publishing at " + std::to_string(rate) + " Hz");
+  // Started after the start (a rig restarted mid-race, a late rig): join the race where
+  // it is now. A rig file or synthetic rower skips what it had due before; a live line
+  // rig's samples are due on arrival.
+  // (Skipping 400 s of a synthetic rower takes ~65 ms here; the second call catches up
+  // with that time.)
+  const double t_join = clock.Now();
+  if (line == nullptr && t_join > 0.0) {
+    int n = core.SkipUntil(t_join);
+    n += core.SkipUntil(clock.Now());
+    LogLine(role, "joined the race at t = " + std::to_string(t_join) + " s; skipped the " + std::to_string(n) +
+                      " samples due before");
+  }
   beacon.SetState(msg::kProcRunning);
 
   std::uint64_t withheld = 0;
   bool garbage_sent = false;
   auto emit = [&](const session::RowerSampleOut& out) {
+    if (faults_.crash_at >= 0.0 && out.t >= faults_.crash_at) {
+      LogLine(role, "fault injection: crashing (SIGKILL) at t = " + std::to_string(out.t));
+      std::fflush(nullptr);
+      std::raise(SIGKILL);
+    }
     if (faults_.silent_at >= 0.0 && out.t >= faults_.silent_at && out.t < faults_.silent_at + faults_.silent_for) {
       ++withheld;
       return;
@@ -194,10 +212,11 @@ int StationApp::Run() {
     ++k;
   }
   const auto& c = core.counters();
-  std::printf("counters: station %s/%d emitted=%llu withheld=%llu rejected=%llu decimated=%llu line_before_start=%llu "
-              "parse_errors=%llu\n", crew_.c_str(), seat_,
+  std::printf("counters: station %s/%d emitted=%llu withheld=%llu rejected=%llu decimated=%llu "
+              "skipped_before_join=%llu line_before_start=%llu parse_errors=%llu\n", crew_.c_str(), seat_,
               static_cast<unsigned long long>(c.emitted), static_cast<unsigned long long>(withheld),
               static_cast<unsigned long long>(c.rejected.total()), static_cast<unsigned long long>(c.decimated),
+              static_cast<unsigned long long>(c.skipped_before_join),
               static_cast<unsigned long long>(line != nullptr ? line->before_start() : 0),
               static_cast<unsigned long long>(c.parse_errors));
   std::fflush(stdout);

@@ -34,7 +34,13 @@ StationCore::StationCore(std::unique_ptr<StationSource> source, const StationOpt
   out_.n_oars = n_oars_;
 }
 
-int StationCore::Poll(double now, const EmitFn& emit) {
+int StationCore::Poll(double now, const EmitFn& emit) { return Drain(now, &emit); }
+
+int StationCore::SkipUntil(double t) { return Drain(t, nullptr); }
+
+// Poll (emit != nullptr) or SkipUntil (emit == nullptr): returns the samples emitted or
+// skipped.
+int StationCore::Drain(double now, const EmitFn* emit) {
   int n_emitted = 0;
   SourceSample in;
   while (source_->Next(now, &in)) {
@@ -84,12 +90,16 @@ int StationCore::Poll(double now, const EmitFn& emit) {
     }
     have_slot_ = true;
     last_slot_ = slot;
+    ++n_emitted;
+    if (emit == nullptr) {
+      ++counters_.skipped_before_join;
+      continue;
+    }
     out_.seq = ++counters_.emitted;
     out_.t = s.t;
     out_.sample = s;
     out_.flags = flags;
-    if (emit) emit(out_);
-    ++n_emitted;
+    if (*emit) (*emit)(out_);
   }
   const std::uint64_t pe = source_->parse_errors();
   if (pe > counters_.parse_errors) {

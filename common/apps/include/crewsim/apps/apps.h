@@ -57,11 +57,12 @@ transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, c
                                                    const std::string& name);
 
 /// Fault injection for the end-to-end tests (a station's network going
-/// silent, a station sending garbage). Times are race time, s.
+/// silent, a station sending garbage, a station crashing). Times are race time, s.
 struct StationFaults {
   double silent_at = -1.0;   ///< from here, samples are produced but not published (< 0: never)
   double silent_for = 0.0;   ///< s of silence
   double garbage_at = -1.0;  ///< here, publish one NaN, one out-of-range and one backwards-in-time sample (< 0: never)
+  double crash_at = -1.0;    ///< here, the process kills itself with SIGKILL, as a rig PC losing power (< 0: never)
 };
 
 class App {

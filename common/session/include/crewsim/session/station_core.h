@@ -53,6 +53,7 @@ struct StationCounters {
   std::uint64_t from_source = 0;    ///< samples the source produced
   std::uint64_t emitted = 0;        ///< samples published (= last seq)
   std::uint64_t decimated = 0;      ///< valid samples dropped to keep to rate_hz
+  std::uint64_t skipped_before_join = 0;  ///< valid samples due before the station joined (SkipUntil)
   FaultCounters rejected;           ///< invalid samples by reason (dropped)
   std::uint64_t force_estimate_invalid = 0;  ///< flywheel samples published with F = 0
   std::uint64_t parse_errors = 0;   ///< from the source (line protocol)
@@ -73,6 +74,13 @@ class StationCore {
   /// were emitted. Never throws for bad samples (they are counted and logged).
   int Poll(double now, const EmitFn& emit);
 
+  /// For a station that starts after the race has (a rig restarted mid-race, a late
+  /// joiner): takes what the source has due up to session time `t` through the same
+  /// checks and force estimate, but emits none of it and numbers none of it, so the
+  /// first published sample is the first one after `t` and has seq 1. Returns how many
+  /// valid samples were skipped (counters().skipped_before_join).
+  int SkipUntil(double t);
+
   /// The latest boat speed from the integrator (closed-loop sources).
   void SetBoatSpeed(double v) { source_->SetBoatSpeed(v); }
   bool finished() const { return source_->finished(); }
@@ -81,6 +89,8 @@ class StationCore {
   StationSource& source() { return *source_; }
 
  private:
+  int Drain(double now, const EmitFn* emit);
+
   std::unique_ptr<StationSource> source_;
   StationOptions opt_;
   int n_oars_;
