@@ -173,6 +173,10 @@ TEST(AppsLaunch, OneProcessPerRoleAndSeat) {
   EXPECT_EQ(specs[3].name, "station/duo/1");
   EXPECT_EQ(specs[4].name, "station/duo/2");
   for (std::size_t i = 1; i < specs.size(); ++i) EXPECT_FALSE(specs[i].terminal);
+  // Only stations are started again after a failure: they can join a race under way.
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(specs[i].max_restarts, 0) << specs[i].name;
+  EXPECT_EQ(specs[3].max_restarts, 3);
+  EXPECT_EQ(specs[4].max_restarts, 3);
   const std::vector<std::string> want{"/bin/crewsim", "station", "--session", s.path, "--dds", "fastdds",
                                       "--domain",     "9",       "--speed",   "1",    "--crew", "duo",
                                       "--seat",       "2"};

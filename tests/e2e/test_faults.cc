@@ -148,21 +148,17 @@ TEST(E2eFaults, SilentSeatReturnsAndLateJoiner) {
 }
 
 // A rig PC losing power mid-race: seat 1's station kills itself with SIGKILL at race time
-// 3 s (no goodbye; its participant just stops) and the rig's operator starts a new station
-// for the seat 2 s later, as `sh` does here. The boat keeps going with seat 1 rowed as a
-// passive body; the new station, a new writer, takes the seat over once the dead one has
-// been silent for claim_release_s; the race finishes with nothing lost from any writer.
+// 3 s (no goodbye; its participant just stops) and the launcher starts it again after
+// restart_delay_s (2 s), as `crewsim launch` does. The boat keeps going with seat 1 rowed
+// as a passive body; the new station, a new writer, joins the race where it is and takes
+// the seat over once the dead one has been silent for claim_release_s; the race finishes
+// with nothing lost from any writer.
 void CheckCrashAndRestart(transport::Vendor vendor, int domain) {
   std::string yaml = SessionYaml(domain);
   const std::string fast = "vendor: fastdds";
   yaml.replace(yaml.find(fast), fast.size(), "vendor: " + std::string(transport::VendorName(vendor)));
   const SessionRun run = RunSession("crash", yaml, domain, vendor, [](std::vector<race::ProcessSpec>& specs) {
-    for (auto& s : specs) {
-      if (s.name != "station/duo/1") continue;
-      std::vector<std::string> argv = {"/bin/sh", "-c", "\"$0\" \"$@\" --crash-at 3; sleep 2; exec \"$0\" \"$@\""};
-      argv.insert(argv.end(), s.argv.begin(), s.argv.end());
-      s.argv = argv;
-    }
+    AddFlags(specs, "station/duo/1", {"--crash-at", "3"});
   });
   ExpectFinished(run);
   EXPECT_FALSE(run.Lines("station/duo/1", "crashing (SIGKILL) at t = 3").empty());

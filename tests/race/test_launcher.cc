@@ -4,7 +4,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 #include <thread>
 
@@ -109,6 +111,80 @@ TEST(Launcher, FailureStopsTheOthers) {
   EXPECT_EQ(l.Run(), 4);
   EXPECT_LT(Seconds(t0), 2.0);
   ExpectNoneLeft(l);
+}
+
+ProcessSpec Restartable(const std::string& name, const std::string& script, int max_restarts) {
+  ProcessSpec p = Sh(name, script);
+  p.max_restarts = max_restarts;
+  return p;
+}
+
+int Count(Captured& cap, const std::string& l) {
+  std::lock_guard<std::mutex> lock(cap.m);
+  return static_cast<int>(std::count(cap.lines.begin(), cap.lines.end(), l));
+}
+
+TEST(Launcher, RestartsAFailedProcessAndTheSessionGoesOn) {
+  // "station" kills itself the first time (a marker file tells the incarnations apart),
+  // is started again and runs until the terminal "race" ends the session.
+  const std::string marker = ::testing::TempDir() + "crewsim_launcher_restart_" + std::to_string(::getpid());
+  std::remove(marker.c_str());
+  Captured cap;
+  LauncherOptions o = cap.Options();
+  o.restart_delay_s = 0.2;
+  std::vector<std::string> statuses;
+  o.on_status = [&](const std::vector<ProcessStatus>& st) {
+    for (const auto& s : st) statuses.push_back(FormatStatus(s));
+  };
+  Launcher l(o);
+  const auto t0 = Clock::now();
+  l.Start({Restartable("station",
+                       "if [ -e " + marker + " ]; then echo second; exec sleep 30; fi; touch " + marker +
+                           "; echo first; kill -9 $$",
+                       3),
+           Sh("race", "sleep 1.5; exit 0", true)});
+  EXPECT_EQ(l.Run(), 0);  // recovered, then stopped by the end of the race
+  std::remove(marker.c_str());
+  EXPECT_GT(Seconds(t0), 1.4);  // the failure did not end the session
+  EXPECT_TRUE(cap.Has("station | first"));
+  EXPECT_TRUE(cap.Has("station | second"));
+  const auto st = l.Status();
+  EXPECT_EQ(st[0].restarts, 1);
+  EXPECT_EQ(st[0].signal, SIGINT);  // the second incarnation, stopped at the end
+  EXPECT_NE(std::find(statuses.begin(), statuses.end(), "station  killed by SIGKILL; restart 1 of 3"), statuses.end());
+  EXPECT_NE(std::find_if(statuses.begin(), statuses.end(),
+                         [](const std::string& s) { return s.find(", restarted 1x") != std::string::npos; }),
+            statuses.end());
+  ExpectNoneLeft(l);
+}
+
+TEST(Launcher, GivesUpAfterMaxRestarts) {
+  Captured cap;
+  LauncherOptions o = cap.Options();
+  o.restart_delay_s = 0.05;
+  Launcher l(o);
+  l.Start({Restartable("station", "echo up; exit 5", 2), Sh("other", "exec sleep 30")});
+  EXPECT_EQ(l.Run(), 5);  // the third failure stops the session
+  EXPECT_EQ(Count(cap, "station | up"), 3);
+  EXPECT_EQ(l.Status()[0].restarts, 2);
+  ExpectNoneLeft(l);
+}
+
+TEST(Launcher, StopCancelsAPendingRestart) {
+  Captured cap;
+  LauncherOptions o = cap.Options();
+  o.restart_delay_s = 10.0;
+  Launcher l(o);
+  const auto t0 = Clock::now();
+  l.Start({Restartable("station", "exit 6", 3), Sh("race", "sleep 0.3; exit 0", true)});
+  EXPECT_EQ(l.Run(), 6);  // the failure was never recovered
+  EXPECT_LT(Seconds(t0), 3.0);
+  EXPECT_EQ(l.Status()[0].restarts, 0);
+  EXPECT_FALSE(l.Status()[0].restart_pending);
+  EXPECT_THROW(l.Start({Restartable("bad", "true", -1)}), Error);
+  LauncherOptions bad;
+  bad.restart_delay_s = -1.0;
+  EXPECT_THROW(Launcher{bad}, Error);
 }
 
 TEST(Launcher, ForwardsSigintToChildren) {

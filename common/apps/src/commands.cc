@@ -158,7 +158,8 @@ int RunStationCommand(int argc, char** argv) {
                                    "  --silent-at T --silent-for D  test fault: publish nothing for D s from race time T\n"
                                    "  --garbage-at T  test fault: publish NaN, out-of-range, backwards samples at T\n"
                                    "  --crash-at T    test fault: die of SIGKILL at race time T (no goodbye, no DDS\n"
-                                   "                  clean-up), as a rig PC losing power\n"
+                                   "                  clean-up), as a rig PC losing power; a station started\n"
+                                   "                  after T (its restart) does not\n"
                                    "  --write-log FILE  at the end, one CSV line per published sample:\n"
                                    "                  seq,t_s,t_source_ns (when each sample left this station)\n";
   return Guard("station", usage.c_str(), argc, argv,

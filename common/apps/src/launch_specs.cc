@@ -4,6 +4,9 @@
 #include "crewsim/apps/apps.h"
 
 namespace crewsim::apps {
+namespace {
+constexpr int kStationRestarts = 3;  // per station and session
+}  // namespace
 
 std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, const LaunchOptions& o) {
   auto common = [&](const std::string& role) {
@@ -45,7 +48,9 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
     for (std::size_t i = 0; i < c.seats.size(); ++i) {
       auto a = common("station");
       a.insert(a.end(), {"--crew", c.id, "--seat", std::to_string(i + 1)});
-      specs.push_back({"station/" + c.id + "/" + std::to_string(i + 1), a, false});
+      // A station that fails is started again (race::Launcher): it joins the race where
+      // it is, and its seat is rowed passively meanwhile.
+      specs.push_back({"station/" + c.id + "/" + std::to_string(i + 1), a, false, kStationRestarts});
     }
   }
   return specs;

@@ -144,8 +144,11 @@ int StationApp::Run() {
 
   std::uint64_t withheld = 0;
   bool garbage_sent = false;
+  double t_first = std::numeric_limits<double>::quiet_NaN();  // this process's first sample
   auto emit = [&](const session::RowerSampleOut& out) {
-    if (faults_.crash_at >= 0.0 && out.t >= faults_.crash_at) {
+    if (std::isnan(t_first)) t_first = out.t;
+    // Only a station that was rowing at crash_at crashes: its restart, which joins later, does not.
+    if (faults_.crash_at >= 0.0 && out.t >= faults_.crash_at && t_first < faults_.crash_at) {
       LogLine(role, "fault injection: crashing (SIGKILL) at t = " + std::to_string(out.t));
       std::fflush(nullptr);
       std::raise(SIGKILL);

@@ -24,6 +24,7 @@ struct Launcher::Child {
   ProcessStatus status;
   int fd[2] = {-1, -1};      // stdout, stderr read ends
   std::string buf[2];        // partial lines
+  Clock::time_point restart_at;  // status.restart_pending: when
 };
 
 namespace {
@@ -63,12 +64,21 @@ const char* SignalName(int sig) {
 std::string FormatStatus(const ProcessStatus& s) {
   switch (s.state) {
     case ProcState::kNotStarted: return s.name + "  not started";
-    case ProcState::kRunning: return util::StrCat(s.name, "  running (pid ", s.pid, ")");
-    case ProcState::kExited: return util::StrCat(s.name, "  exited ", s.exit_code);
+    case ProcState::kRunning:
+      return util::StrCat(s.name, "  running (pid ", s.pid, ")",
+                          s.restarts > 0 ? util::StrCat(", restarted ", s.restarts, "x") : std::string());
+    case ProcState::kExited:
     case ProcState::kSignaled: {
-      const char* n = SignalName(s.signal);
-      return util::StrCat(s.name, "  killed by ", n != nullptr ? n : util::StrCat("signal ", s.signal),
-                          s.stopped_by_launcher ? " (stopped)" : "");
+      std::string out;
+      if (s.state == ProcState::kExited) {
+        out = util::StrCat(s.name, "  exited ", s.exit_code);
+      } else {
+        const char* n = SignalName(s.signal);
+        out = util::StrCat(s.name, "  killed by ", n != nullptr ? n : util::StrCat("signal ", s.signal),
+                           s.stopped_by_launcher ? " (stopped)" : "");
+      }
+      if (s.restart_pending) out += util::StrCat("; restart ", s.restarts + 1, " of ", s.max_restarts);
+      return out;
     }
   }
   return s.name;
@@ -84,6 +94,8 @@ int ExitCodeOf(const ProcessStatus& s) {
 }
 
 Launcher::Launcher(LauncherOptions options) : opt_(std::move(options)) {
+  CREWSIM_THROW_UNLESS(opt_.restart_delay_s >= 0.0 && opt_.restart_delay_s <= 60.0,
+                       "LauncherOptions.restart_delay_s = ", opt_.restart_delay_s, " must be in [0, 60] s");
   CREWSIM_THROW_UNLESS(::pipe(wake_) == 0, "launcher: pipe failed: ", std::strerror(errno));
   SetNonBlockCloexec(wake_[0]);
   SetNonBlockCloexec(wake_[1]);
@@ -119,52 +131,84 @@ void Launcher::Start(const std::vector<ProcessSpec>& specs) {
   for (const auto& spec : specs) {
     CREWSIM_THROW_UNLESS(!spec.name.empty(), "launcher: a process has no name");
     CREWSIM_THROW_UNLESS(!spec.argv.empty(), "launcher: process '", spec.name, "' has an empty command");
+    CREWSIM_THROW_UNLESS(spec.max_restarts >= 0 && spec.max_restarts <= 100, "launcher: process '", spec.name,
+                         "': max_restarts = ", spec.max_restarts, " must be in [0, 100]");
   }
   for (const auto& spec : specs) {
-    // argv for exec, built before fork (the child only calls async-signal-safe functions).
-    std::vector<char*> argv;
-    for (const auto& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    int out[2], err[2];
-    CREWSIM_THROW_UNLESS(::pipe(out) == 0 && ::pipe(err) == 0, "launcher: pipe failed: ", std::strerror(errno));
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      ::close(out[0]), ::close(out[1]), ::close(err[0]), ::close(err[1]);
-      SignalAll(SIGKILL);
-      throw Error(util::StrCat("launcher: fork failed for '", spec.name, "': ", std::strerror(errno)));
-    }
-    if (pid == 0) {
-      ::setpgid(0, 0);
-      sigset_t none;
-      sigemptyset(&none);
-      ::sigprocmask(SIG_SETMASK, &none, nullptr);
-      ::signal(SIGINT, SIG_DFL);
-      ::signal(SIGTERM, SIG_DFL);
-      ::signal(SIGPIPE, SIG_DFL);
-      const int null_fd = ::open("/dev/null", O_RDONLY);
-      if (null_fd >= 0) ::dup2(null_fd, 0);
-      ::dup2(out[1], 1);
-      ::dup2(err[1], 2);
-      ::execvp(argv[0], argv.data());
-      const char msg[] = "launcher: cannot execute the command\n";
-      [[maybe_unused]] const ssize_t n = ::write(2, msg, sizeof(msg) - 1);
-      ::_exit(127);
-    }
-    ::setpgid(pid, pid);  // also here: no window in which a signal misses the group
-    ::close(out[1]);
-    ::close(err[1]);
-    SetNonBlockCloexec(out[0]);
-    SetNonBlockCloexec(err[0]);
     Child c;
     c.spec = spec;
     c.status.name = spec.name;
-    c.status.pid = pid;
-    c.status.state = ProcState::kRunning;
-    c.fd[0] = out[0];
-    c.fd[1] = err[0];
+    c.status.max_restarts = spec.max_restarts;
     children_.push_back(std::move(c));
+    try {
+      Spawn(children_.back());
+    } catch (...) {
+      children_.pop_back();
+      SignalAll(SIGKILL);
+      throw;
+    }
   }
   Notify();
+}
+
+void Launcher::Spawn(Child& c) {
+  // argv for exec, built before fork (the child only calls async-signal-safe functions).
+  std::vector<char*> argv;
+  for (const auto& a : c.spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  int out[2], err[2];
+  CREWSIM_THROW_UNLESS(::pipe(out) == 0, "launcher: pipe failed: ", std::strerror(errno));
+  if (::pipe(err) != 0) {
+    ::close(out[0]), ::close(out[1]);
+    throw Error(util::StrCat("launcher: pipe failed: ", std::strerror(errno)));
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(out[0]), ::close(out[1]), ::close(err[0]), ::close(err[1]);
+    throw Error(util::StrCat("launcher: fork failed for '", c.spec.name, "': ", std::strerror(errno)));
+  }
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::signal(SIGINT, SIG_DFL);
+    ::signal(SIGTERM, SIG_DFL);
+    ::signal(SIGPIPE, SIG_DFL);
+    const int null_fd = ::open("/dev/null", O_RDONLY);
+    if (null_fd >= 0) ::dup2(null_fd, 0);
+    ::dup2(out[1], 1);
+    ::dup2(err[1], 2);
+    ::execvp(argv[0], argv.data());
+    const char msg[] = "launcher: cannot execute the command\n";
+    [[maybe_unused]] const ssize_t n = ::write(2, msg, sizeof(msg) - 1);
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);  // also here: no window in which a signal misses the group
+  ::close(out[1]);
+  ::close(err[1]);
+  SetNonBlockCloexec(out[0]);
+  SetNonBlockCloexec(err[0]);
+  // A restart: what is left in the previous incarnation's pipes, then they are closed (a
+  // process it left behind that still holds them is cut off).
+  for (int k = 0; k < 2; ++k) {
+    while (c.fd[k] >= 0 && ReadFd(c, k)) {
+    }
+    if (c.fd[k] >= 0) {
+      if (!c.buf[k].empty()) opt_.on_line(c.spec.name, k == 1, c.buf[k]);
+      c.buf[k].clear();
+      ::close(c.fd[k]);
+      c.fd[k] = -1;
+    }
+  }
+  c.fd[0] = out[0];
+  c.fd[1] = err[0];
+  c.status.pid = pid;
+  c.status.state = ProcState::kRunning;
+  c.status.exit_code = 0;
+  c.status.signal = 0;
+  c.status.stopped_by_launcher = false;
+  c.status.restart_pending = false;
 }
 
 std::vector<ProcessStatus> Launcher::Status() const {
@@ -212,6 +256,12 @@ void Launcher::SignalAll(int sig) {
 
 void Launcher::BeginStopStep(Clock::time_point now) {
   if (stop_step_ >= 3) return;
+  bool cancelled = false;
+  for (auto& c : children_) {
+    cancelled = cancelled || c.status.restart_pending;
+    c.status.restart_pending = false;  // a stop cancels a pending restart
+  }
+  if (cancelled) Notify();
   ++stop_step_;
   step_time_ = now;
   SignalAll(stop_step_ == 1 ? SIGINT : stop_step_ == 2 ? SIGTERM : SIGKILL);
@@ -231,10 +281,17 @@ bool Launcher::ReapOnce() {
       c.status.state = ProcState::kSignaled;
       c.status.signal = WIFSIGNALED(st) ? WTERMSIG(st) : 0;
     }
-    Notify();
-    // A terminal process ending, or a failure, stops the session.
+    // A terminal process ending, or a failure, stops the session; a failure of a
+    // process with restarts left schedules its restart instead.
     const bool failed = ExitCodeOf(c.status) != 0 && !c.status.stopped_by_launcher;
-    if (stop_step_ == 0 && (c.spec.terminal || (opt_.stop_on_failure && failed))) BeginStopStep(Clock::now());
+    if (stop_step_ == 0 && failed && !c.spec.terminal && c.status.restarts < c.spec.max_restarts) {
+      c.status.restart_pending = true;
+      c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(opt_.restart_delay_s));
+    }
+    Notify();
+    if (stop_step_ == 0 && !c.status.restart_pending && (c.spec.terminal || (opt_.stop_on_failure && failed)))
+      BeginStopStep(Clock::now());
   }
   return true;
 }
@@ -256,24 +313,29 @@ void Launcher::ReadOutput(int timeout_ms) {
     while (::read(wake_[0], buf, sizeof(buf)) > 0) BeginStopStep(Clock::now());
   }
   for (std::size_t j = 1; j < fds.size(); ++j) {
-    if (fds[j].revents == 0) continue;
-    Child& c = children_[who[j].first];
-    const int k = who[j].second;
-    const ssize_t n = ::read(c.fd[k], buf, sizeof(buf));
-    if (n > 0) {
-      c.buf[k].append(buf, static_cast<std::size_t>(n));
-      std::size_t pos;
-      while ((pos = c.buf[k].find('\n')) != std::string::npos) {
-        opt_.on_line(c.spec.name, k == 1, c.buf[k].substr(0, pos));
-        c.buf[k].erase(0, pos + 1);
-      }
-    } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {  // EOF
-      if (!c.buf[k].empty()) opt_.on_line(c.spec.name, k == 1, c.buf[k]);
-      c.buf[k].clear();
-      ::close(c.fd[k]);
-      c.fd[k] = -1;
-    }
+    if (fds[j].revents != 0) ReadFd(children_[who[j].first], who[j].second);
   }
+}
+
+bool Launcher::ReadFd(Child& c, int k) {
+  char buf[4096];
+  const ssize_t n = ::read(c.fd[k], buf, sizeof(buf));
+  if (n > 0) {
+    c.buf[k].append(buf, static_cast<std::size_t>(n));
+    std::size_t pos;
+    while ((pos = c.buf[k].find('\n')) != std::string::npos) {
+      opt_.on_line(c.spec.name, k == 1, c.buf[k].substr(0, pos));
+      c.buf[k].erase(0, pos + 1);
+    }
+    return true;
+  }
+  if (n < 0 && (errno == EAGAIN || errno == EINTR)) return false;
+  // EOF
+  if (!c.buf[k].empty()) opt_.on_line(c.spec.name, k == 1, c.buf[k]);
+  c.buf[k].clear();
+  ::close(c.fd[k]);
+  c.fd[k] = -1;
+  return false;
 }
 
 void Launcher::KillLeftovers() {
@@ -301,7 +363,7 @@ void Launcher::KillLeftovers() {
 int Launcher::Run() {
   auto running = [&] {
     for (const auto& c : children_)
-      if (c.status.state == ProcState::kRunning) return true;
+      if (c.status.state == ProcState::kRunning || c.status.restart_pending) return true;
     return false;
   };
   while (running()) {
@@ -309,6 +371,18 @@ int Launcher::Run() {
     while (ReapOnce()) {
     }
     const auto now = Clock::now();
+    for (auto& c : children_) {
+      if (!c.status.restart_pending || now < c.restart_at) continue;
+      ++c.status.restarts;
+      try {
+        Spawn(c);
+      } catch (const Error& e) {
+        c.status.restart_pending = false;
+        opt_.on_line(c.spec.name, true, util::StrCat("launcher: restart failed: ", e.what()));
+        if (stop_step_ == 0 && opt_.stop_on_failure) BeginStopStep(now);
+      }
+      Notify();
+    }
     const double since = std::chrono::duration<double>(now - step_time_).count();
     if ((stop_step_ == 1 && since >= opt_.grace_s) || (stop_step_ == 2 && since >= opt_.term_grace_s))
       BeginStopStep(now);

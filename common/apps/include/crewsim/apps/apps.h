@@ -62,7 +62,9 @@ struct StationFaults {
   double silent_at = -1.0;   ///< from here, samples are produced but not published (< 0: never)
   double silent_for = 0.0;   ///< s of silence
   double garbage_at = -1.0;  ///< here, publish one NaN, one out-of-range and one backwards-in-time sample (< 0: never)
-  double crash_at = -1.0;    ///< here, the process kills itself with SIGKILL, as a rig PC losing power (< 0: never)
+  /// here, the process kills itself with SIGKILL, as a rig PC losing power, if it was
+  /// publishing before (a restart that joins later does not) (< 0: never)
+  double crash_at = -1.0;
 };
 
 class App {

@@ -10,6 +10,13 @@
 //    of the race) or, with stop_on_failure, when a child exits non-zero:
 //    SIGINT to every group, SIGTERM after grace_s, SIGKILL after a further
 //    term_grace_s. A second RequestStop() skips to the next step at once.
+//  * Restarts: a process with max_restarts > 0 that fails (a non-zero exit, or
+//    a signal the launcher did not send) is started again after
+//    restart_delay_s, at most max_restarts times, instead of stopping the
+//    session; a stop cancels a pending restart. `crewsim launch` gives each
+//    station 3 (a station that starts after the start joins the race where it
+//    is, docs/services.md); a crashed integrator, race service or opponents
+//    process still ends the session, since none of them can resume a race.
 //  * The launcher makes itself a child subreaper (Linux), so processes a
 //    child leaves behind are reaped here; when the direct children are gone
 //    any process left in their groups is killed (SIGTERM, then SIGKILL).
@@ -29,6 +36,7 @@ struct ProcessSpec {
   std::string name;                ///< prefix of its output lines and status
   std::vector<std::string> argv;   ///< argv[0] is looked up in PATH
   bool terminal = false;           ///< when it exits, the whole session stops
+  int max_restarts = 0;            ///< starts again after a failure, at most this often; [0, 100]
 };
 
 enum class ProcState { kNotStarted, kRunning, kExited, kSignaled };
@@ -40,9 +48,13 @@ struct ProcessStatus {
   int exit_code = 0;   ///< kExited: exit status
   int signal = 0;      ///< kSignaled: the signal
   bool stopped_by_launcher = false;  ///< a stop had been sent when it ended
+  int restarts = 0;                  ///< times it was started again after a failure
+  int max_restarts = 0;              ///< its spec's
+  bool restart_pending = false;      ///< ended by a failure, to be started again
 };
 
-/// "name  running (pid 123)", "name  exited 0", "name  killed by SIGKILL".
+/// "name  running (pid 123)", "name  exited 0", "name  killed by SIGKILL",
+/// "name  killed by SIGKILL; restart 1 of 3", "name  running (pid 124), restarted 1x".
 std::string FormatStatus(const ProcessStatus& s);
 /// The child's contribution to the launcher's exit code (see the file comment).
 int ExitCodeOf(const ProcessStatus& s);
@@ -51,6 +63,10 @@ struct LauncherOptions {
   double grace_s = 3.0;          ///< s from SIGINT to SIGTERM
   double term_grace_s = 2.0;     ///< s from SIGTERM to SIGKILL
   bool stop_on_failure = true;   ///< a child exiting with a non-zero code stops the session
+  /// s from a failure to the restart of a process with max_restarts > 0; [0, 60]. Default
+  /// 2 s: the integrator gives a seat to another station after claim_release_s = 2 s of
+  /// silence, so a station restarted sooner has its first samples rejected.
+  double restart_delay_s = 2.0;
   /// Each output line of a child (without the newline). Default: to stdout
   /// as "name | line" (stderr lines as "name ! line").
   std::function<void(const std::string& name, bool is_stderr, const std::string& line)> on_line;
@@ -81,11 +97,13 @@ class Launcher {
 
  private:
   struct Child;
+  void Spawn(Child& c);
   void Notify();
   void BeginStopStep(std::chrono::steady_clock::time_point now);
   void SignalAll(int sig);
   bool ReapOnce();
   void ReadOutput(int timeout_ms);
+  bool ReadFd(Child& c, int k);  // one read of stdout (k 0) or stderr (1); false: nothing more now
   void KillLeftovers();
 
   LauncherOptions opt_;
