@@ -45,6 +45,7 @@ endif()
 
 add_subdirectory(common)
 add_subdirectory(services)
+add_subdirectory(deploy)
 if(CREWSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
