@@ -25,8 +25,9 @@ ProcessSpec Sh(const std::string& name, const std::string& script, bool terminal
 struct Captured {
   std::mutex m;
   std::vector<std::string> lines;
-  LauncherOptions Options() {
+  LauncherOptions Options(double restart_delay_s = 2.0) {
     LauncherOptions o;
+    o.restart_delay_s = restart_delay_s;
     o.grace_s = 0.3;
     o.term_grace_s = 0.3;
     o.on_line = [this](const std::string& name, bool err, const std::string& line) {
@@ -130,8 +131,7 @@ TEST(Launcher, RestartsAFailedProcessAndTheSessionGoesOn) {
   const std::string marker = ::testing::TempDir() + "crewsim_launcher_restart_" + std::to_string(::getpid());
   std::remove(marker.c_str());
   Captured cap;
-  LauncherOptions o = cap.Options();
-  o.restart_delay_s = 0.2;
+  LauncherOptions o = cap.Options(0.2);
   std::vector<std::string> statuses;
   o.on_status = [&](const std::vector<ProcessStatus>& st) {
     for (const auto& s : st) statuses.push_back(FormatStatus(s));
@@ -160,9 +160,7 @@ TEST(Launcher, RestartsAFailedProcessAndTheSessionGoesOn) {
 
 TEST(Launcher, GivesUpAfterMaxRestarts) {
   Captured cap;
-  LauncherOptions o = cap.Options();
-  o.restart_delay_s = 0.05;
-  Launcher l(o);
+  Launcher l(cap.Options(0.05));
   l.Start({Restartable("station", "echo up; exit 5", 2), Sh("other", "exec sleep 30")});
   EXPECT_EQ(l.Run(), 5);  // the third failure stops the session
   EXPECT_EQ(Count(cap, "station | up"), 3);
@@ -172,9 +170,7 @@ TEST(Launcher, GivesUpAfterMaxRestarts) {
 
 TEST(Launcher, StopCancelsAPendingRestart) {
   Captured cap;
-  LauncherOptions o = cap.Options();
-  o.restart_delay_s = 10.0;
-  Launcher l(o);
+  Launcher l(cap.Options(10.0));
   const auto t0 = Clock::now();
   l.Start({Restartable("station", "exit 6", 3), Sh("race", "sleep 0.3; exit 0", true)});
   EXPECT_EQ(l.Run(), 6);  // the failure was never recovered

@@ -152,6 +152,8 @@ void Launcher::Start(const std::vector<ProcessSpec>& specs) {
 }
 
 void Launcher::Spawn(Child& c) {
+  // A restart: whatever the failed incarnation left in its process group goes first.
+  if (c.status.pid > 0) ::kill(-c.status.pid, SIGKILL);
   // argv for exec, built before fork (the child only calls async-signal-safe functions).
   std::vector<char*> argv;
   for (const auto& a : c.spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
