@@ -2,7 +2,7 @@
 # ctest cli.systemd_units: fills the unit templates with this build's paths and checks
 # them with `systemd-analyze verify` (directives, ExecStart executable, dependencies);
 # then checks that the station unit's command line is one `crewsim station` accepts.
-# usage: verify_units.sh CREWSIM_EXE SOURCE_DIR
+# usage: systemd_units_test.sh CREWSIM_EXE SOURCE_DIR
 set -euo pipefail
 exe=$1
 src=$2

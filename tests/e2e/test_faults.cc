@@ -187,7 +187,7 @@ void CheckCrashAndRestart(transport::Vendor vendor, int domain) {
   auto first = seat1_span.begin()->second, second = std::next(seat1_span.begin())->second;
   if (second.first < first.first) std::swap(first, second);
   EXPECT_LT(first.second, 3.0 + 1e-9);
-  EXPECT_GT(second.first, first.second + 2.0);  // the restart took at least the sleep
+  EXPECT_GT(second.first, first.second + 2.0);  // the restart took at least restart_delay_s
   bool absent = false, back = false;
   for (const auto& b : run.states) {
     if (b.boat_id != 1 || b.seat_count != 2) continue;
