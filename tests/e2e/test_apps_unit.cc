@@ -173,8 +173,11 @@ TEST(AppsLaunch, OneProcessPerRoleAndSeat) {
   EXPECT_EQ(specs[3].name, "station/duo/1");
   EXPECT_EQ(specs[4].name, "station/duo/2");
   for (std::size_t i = 1; i < specs.size(); ++i) EXPECT_FALSE(specs[i].terminal);
-  // Only stations are started again after a failure: they can join a race under way.
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(specs[i].max_restarts, 0) << specs[i].name;
+  // Stations and opponents are started again after a failure: they can pick up a race
+  // under way; the race service and the integrator cannot.
+  EXPECT_EQ(specs[0].max_restarts, 0);
+  EXPECT_EQ(specs[1].max_restarts, 3);
+  EXPECT_EQ(specs[2].max_restarts, 0);
   EXPECT_EQ(specs[3].max_restarts, 3);
   EXPECT_EQ(specs[4].max_restarts, 3);
   const std::vector<std::string> want{"/bin/crewsim", "station", "--session", s.path, "--dds", "fastdds",

@@ -204,5 +204,51 @@ TEST(E2eFaults, StationCrashesAndIsRestartedCycloneDds) {
   CheckCrashAndRestart(transport::Vendor::kCycloneDds, 172);
 }
 
+// The opponents process dies mid-race (the first incarnation of its command is killed with
+// SIGKILL 6 s after it starts; a marker file spares the next) and the launcher starts it
+// again: an opponent's state is a function of race time (StateAt), so the restarted process
+// picks every boat up where it would have been. The pace boat's reports after the restart
+// lie on the same trajectory as before it, and its finish time is the one without a crash.
+TEST(E2eFaults, OpponentsCrashAndAreRestarted) {
+  const int domain = 173;
+  const auto marker = std::filesystem::temp_directory_path() /
+                      ("crewsim_e2e_opponents_crash_" + std::to_string(::getpid()));
+  std::filesystem::remove(marker);
+  const SessionRun run = RunSession("opp-crash", SessionYaml(domain), domain, transport::Vendor::kFastDds,
+                                    [&](std::vector<race::ProcessSpec>& specs) {
+                                      for (auto& s : specs) {
+                                        if (s.name != "opponents") continue;
+                                        const std::string m = marker.string();
+                                        std::vector<std::string> argv = {
+                                            "/bin/sh", "-c",
+                                            "if [ -e " + m + " ]; then exec \"$0\" \"$@\"; fi; touch " + m +
+                                                "; \"$0\" \"$@\" & p=$!; sleep 6; kill -9 $p; wait $p; exit 137"};
+                                        argv.insert(argv.end(), s.argv.begin(), s.argv.end());
+                                        s.argv = argv;
+                                      }
+                                    });
+  const bool restarted = std::filesystem::exists(marker);
+  std::filesystem::remove(marker);
+  ASSERT_TRUE(restarted);
+  ExpectFinished(run);
+  // Pace boat "slow" (boat 2): 200 s/500 m, d = V (t - tau (1 - e^{-t/tau})), tau = 2 s.
+  const double V = 500.0 / 200.0, tau = 2.0;
+  EXPECT_NEAR(FinishTime(run, "slow"), 60.0 / V + tau, 0.05);
+  double t_gap_from = 0.0, t_gap_to = 0.0, t_prev = -1.0, worst = 0.0;
+  int after_gap = 0;
+  for (const auto& b : run.states) {
+    if (b.boat_id != 2 || b.t <= 0.0) continue;
+    if (t_prev > 0.0 && b.t - t_prev > t_gap_to - t_gap_from) t_gap_from = t_prev, t_gap_to = b.t;
+    t_prev = std::max(t_prev, b.t);
+    worst = std::max(worst, std::abs(b.distance - V * (b.t - tau * (1.0 - std::exp(-b.t / tau)))));
+  }
+  for (const auto& b : run.states) after_gap += b.boat_id == 2 && b.t > t_gap_to;
+  std::printf("pace boat reports: gap %.2f s (t = %.2f .. %.2f s), %d after it, largest distance error %.2g m\n",
+              t_gap_to - t_gap_from, t_gap_from, t_gap_to, after_gap, worst);
+  EXPECT_GT(t_gap_to - t_gap_from, 1.5) << "no gap in the pace boat's reports: the opponents were not restarted";
+  EXPECT_GT(after_gap, 500);  // reports after the restart
+  EXPECT_LT(worst, 0.02) << "a report off the pace boat's trajectory";
+}
+
 }  // namespace
 }  // namespace crewsim::e2e

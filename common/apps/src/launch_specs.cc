@@ -5,7 +5,10 @@
 
 namespace crewsim::apps {
 namespace {
-constexpr int kStationRestarts = 3;  // per station and session
+// Restarts per process and session of the processes that can pick a race up again: a
+// station joins where the race is, and an opponent's state is a function of race time.
+constexpr int kStationRestarts = 3;
+constexpr int kOpponentsRestarts = 3;
 }  // namespace
 
 std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, const LaunchOptions& o) {
@@ -31,7 +34,7 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
   };
   std::vector<race::ProcessSpec> specs;
   specs.push_back({"race", common("race"), true});
-  if (!s.opponents.empty()) specs.push_back({"opponents", common("opponents"), false});
+  if (!s.opponents.empty()) specs.push_back({"opponents", common("opponents"), false, kOpponentsRestarts});
   auto integrator = [&](const std::string& crews, const std::string& name) {
     auto argv = common("integrator");
     argv.insert(argv.end(), {"--crew", crews});

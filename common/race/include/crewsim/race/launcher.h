@@ -14,9 +14,10 @@
 //    a signal the launcher did not send) is started again after
 //    restart_delay_s, at most max_restarts times, instead of stopping the
 //    session; a stop cancels a pending restart. `crewsim launch` gives each
-//    station 3 (a station that starts after the start joins the race where it
-//    is, docs/services.md); a crashed integrator, race service or opponents
-//    process still ends the session, since none of them can resume a race.
+//    station and the opponents process 3 (a station that starts after the
+//    start joins the race where it is, docs/services.md; an opponent's state is
+//    a function of race time); a crashed integrator or race service still ends
+//    the session, since neither can resume a race.
 //  * The launcher makes itself a child subreaper (Linux), so processes a
 //    child leaves behind are reaped here; when the direct children are gone
 //    any process left in their groups is killed (SIGTERM, then SIGKILL).
