@@ -38,10 +38,10 @@ int StationCore::Poll(double now, const EmitFn& emit) { return Drain(now, &emit)
 
 int StationCore::SkipUntil(double t) { return Drain(t, nullptr); }
 
-// Poll (emit != nullptr) or SkipUntil (emit == nullptr): returns the samples emitted or
-// skipped.
+// Poll (emit != nullptr) or SkipUntil (emit == nullptr): returns the valid samples taken
+// at the rate (emitted, or skipped).
 int StationCore::Drain(double now, const EmitFn* emit) {
-  int n_emitted = 0;
+  int n_taken = 0;
   SourceSample in;
   while (source_->Next(now, &in)) {
     ++counters_.from_source;
@@ -90,7 +90,7 @@ int StationCore::Drain(double now, const EmitFn* emit) {
     }
     have_slot_ = true;
     last_slot_ = slot;
-    ++n_emitted;
+    ++n_taken;
     if (emit == nullptr) {
       ++counters_.skipped_before_join;
       continue;
@@ -110,7 +110,7 @@ int StationCore::Drain(double now, const EmitFn* emit) {
                           source_->last_parse_error());
     });
   }
-  return n_emitted;
+  return n_taken;
 }
 
 }  // namespace crewsim::session
