@@ -1,0 +1,241 @@
+// Recorder (recorder.h): topics -> CSV files + manifest.
+#include "crewsim/transport/recorder.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <utility>
+
+#include "crewsim/transport/cli_commands.h"
+#include "crewsim/transport/erased.h"
+#include "crewsim/transport/vendor.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::transport {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kManifestName = "manifest.yaml";
+
+void RecorderOptions::validate() const {
+  CREWSIM_THROW_UNLESS(!dir.empty(), "recorder: the recording directory is empty");
+  util::RequireInRange("recorder", "flush_interval_s", flush_interval_s, 1e-3, 10.0, "s");
+  CREWSIM_THROW_UNLESS(max_pending_bytes >= 4096, "recorder: max_pending_bytes must be at least 4096, got ",
+                       max_pending_bytes);
+  std::vector<std::string> seen;
+  for (const auto& t : topics) {
+    (void)TypeIdForTopic(t);  // throws, listing the topics
+    for (const auto& s : seen) CREWSIM_THROW_UNLESS(s != t, "recorder: topic '", t, "' given twice");
+    seen.push_back(t);
+  }
+}
+
+std::vector<std::string> Recorder::DefaultTopics() {
+  std::vector<std::string> out;
+  for (const auto& [name, id] : AllTopics()) {
+    if (name != "boat_feedback") out.push_back(name);
+  }
+  return out;
+}
+
+void Recorder::CheckDirectory(const std::string& dir, const std::vector<std::string>& topics) {
+  CREWSIM_THROW_UNLESS(!fs::exists(dir) || fs::is_directory(dir), "recorder: ", dir, " exists and is not a directory");
+  CREWSIM_THROW_UNLESS(!fs::exists(fs::path(dir) / kManifestName), "recorder: ", dir,
+                       " already holds a recording (", kManifestName, "); choose another directory");
+  for (const auto& name : topics.empty() ? DefaultTopics() : topics) {
+    const fs::path csv = fs::path(dir) / (name + ".csv");
+    CREWSIM_THROW_UNLESS(!fs::exists(csv), "recorder: ", csv.string(),
+                         " exists already (an earlier recording?); choose another directory");
+  }
+}
+
+struct Recorder::Topic {
+  std::string name;
+  msg::TypeId type{};
+  std::string path;
+  std::FILE* file = nullptr;
+  std::unique_ptr<ErasedReader> reader;
+  // Guarded by mu: lines formatted by the DDS callback, waiting for the writer thread.
+  std::mutex mu;
+  std::string pending;
+  std::uint64_t samples = 0;
+  std::uint64_t dropped = 0;
+  std::string line;  // the callback's scratch line (callbacks of one reader do not overlap)
+};
+
+namespace {
+// "2026-12-14T02:03:04.123Z" for ns since the epoch.
+std::string UtcIso(std::int64_t ns) {
+  const std::time_t s = static_cast<std::time_t>(ns / 1000000000);
+  std::tm tm{};
+  gmtime_r(&s, &tm);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1,
+                tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>((ns / 1000000) % 1000));
+  return buf;
+}
+
+// Appends `data` to `f`; the error text naming `path` if the disk refused.
+std::string Append(std::FILE* f, const std::string& data, const std::string& path) {
+  if (data.empty()) return {};
+  if (std::fwrite(data.data(), 1, data.size(), f) != data.size() || std::fflush(f) != 0) {
+    return util::StrCat("recorder: writing ", path, " failed: ", std::strerror(errno));
+  }
+  return {};
+}
+}  // namespace
+
+Recorder::Recorder(Participant& p, RecorderOptions options)
+    : p_(p), opt_(std::move(options)), config_(p.config()) {
+  opt_.validate();
+  if (opt_.topics.empty()) opt_.topics = DefaultTopics();
+  CheckDirectory(opt_.dir, opt_.topics);
+  std::error_code ec;
+  fs::create_directories(opt_.dir, ec);
+  CREWSIM_THROW_UNLESS(!ec, "recorder: cannot create the directory ", opt_.dir, ": ", ec.message());
+  for (const auto& name : opt_.topics) {
+    auto t = std::make_unique<Topic>();
+    t->name = name;
+    t->type = TypeIdForTopic(name);
+    t->path = (fs::path(opt_.dir) / (name + ".csv")).string();
+    topics_.push_back(std::move(t));
+  }
+  for (auto& t : topics_) {
+    t->file = std::fopen(t->path.c_str(), "wx");
+    CREWSIM_THROW_UNLESS(t->file != nullptr, "recorder: cannot create ", t->path, ": ", std::strerror(errno));
+    std::string header = "recv_ns";
+    msg::GetTypeInfo(t->type).csv_header(header);
+    header += '\n';
+    const std::string err = Append(t->file, header, t->path);
+    CREWSIM_THROW_UNLESS(err.empty(), err);
+  }
+  started_ns_ = NowNs();
+  for (auto& t : topics_) {
+    Topic* tp = t.get();
+    const msg::TypeInfo& info = msg::GetTypeInfo(t->type);
+    const std::size_t limit = opt_.max_pending_bytes;
+    t->reader = std::make_unique<ErasedReader>(t->type, t->name, [tp, &info, limit](const void* s) {
+      tp->line.clear();
+      tp->line += std::to_string(NowNs());
+      info.csv_row(tp->line, s);
+      tp->line += '\n';
+      std::lock_guard<std::mutex> lock(tp->mu);
+      if (tp->pending.size() + tp->line.size() > limit) {
+        ++tp->dropped;
+        return;
+      }
+      tp->pending += tp->line;
+      ++tp->samples;
+    });
+    p_.wire_reader(*t->reader, Participant::TopicQos(t->name));
+  }
+  thread_ = std::thread([this] { Loop(); });
+}
+
+Recorder::~Recorder() {
+  try {
+    Stop();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crewsim recorder: %s\n", e.what());
+  }
+}
+
+void Recorder::Loop() {
+  std::unique_lock<std::mutex> lock(loop_mu_);
+  const auto period = std::chrono::duration<double>(opt_.flush_interval_s);
+  while (!loop_stop_) {
+    loop_cv_.wait_for(lock, period, [&] { return loop_stop_; });
+    lock.unlock();
+    FlushAll();
+    lock.lock();
+  }
+}
+
+void Recorder::FlushAll() {
+  std::string chunk;
+  for (auto& t : topics_) {
+    {
+      std::lock_guard<std::mutex> lock(t->mu);
+      chunk.swap(t->pending);
+    }
+    std::string err = Append(t->file, chunk, t->path);
+    chunk.clear();
+    if (!err.empty()) {
+      std::lock_guard<std::mutex> lock(loop_mu_);
+      if (write_error_.empty()) write_error_ = std::move(err);
+    }
+  }
+}
+
+void Recorder::Stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  for (auto& t : topics_) t->reader->shutdown();  // no callback after this
+  {
+    std::lock_guard<std::mutex> lock(loop_mu_);
+    loop_stop_ = true;
+  }
+  loop_cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  FlushAll();
+  stopped_ns_ = NowNs();
+  for (auto& t : topics_) {
+    if (t->file != nullptr && std::fclose(t->file) != 0 && write_error_.empty()) {
+      write_error_ = util::StrCat("recorder: closing ", t->path, " failed: ", std::strerror(errno));
+    }
+    t->file = nullptr;
+  }
+  WriteManifest();
+  CREWSIM_THROW_UNLESS(write_error_.empty(), write_error_);
+}
+
+std::vector<TopicRecordStats> Recorder::Stats() const {
+  std::vector<TopicRecordStats> out;
+  for (const auto& t : topics_) {
+    TopicRecordStats s;
+    s.topic = t->name;
+    s.file = fs::path(t->path).filename().string();
+    const ReaderStatus rs = t->reader->status();
+    s.writers = rs.writers_seen;
+    s.lost = rs.lost;
+    std::lock_guard<std::mutex> lock(t->mu);
+    s.samples = t->samples;
+    s.dropped = t->dropped;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::uint64_t Recorder::total_samples() const {
+  std::uint64_t n = 0;
+  for (const auto& s : Stats()) n += s.samples;
+  return n;
+}
+
+void Recorder::WriteManifest() {
+  const std::string path = (fs::path(opt_.dir) / kManifestName).string();
+  std::string m = "# crewsim recording (crewsim record); one CSV file per topic, columns in docs/operations.md\n";
+  m += util::StrCat("format: 1\nvendor: ", VendorName(config_.vendor), "\ndomain: ", config_.domain_id,
+                    "\nnetwork_profile: ", config_.network_profile, "\npartition: \"", config_.partition,
+                    "\"\nstarted_utc: ", UtcIso(started_ns_), "\nstopped_utc: ", UtcIso(stopped_ns_),
+                    "\nstarted_ns: ", started_ns_, "\nstopped_ns: ", stopped_ns_, "\n");
+  m += opt_.manifest_extra;
+  if (m.back() != '\n') m += '\n';
+  m += "topics:\n";
+  for (const auto& s : Stats()) {
+    m += util::StrCat("  - {topic: ", s.topic, ", file: ", s.file, ", samples: ", s.samples, ", writers: ", s.writers,
+                      ", lost: ", s.lost, ", dropped: ", s.dropped, "}\n");
+  }
+  std::FILE* f = std::fopen(path.c_str(), "wx");
+  if (f == nullptr) {
+    if (write_error_.empty()) write_error_ = util::StrCat("recorder: cannot create ", path, ": ", std::strerror(errno));
+    return;
+  }
+  std::string err = Append(f, m, path);
+  if (std::fclose(f) != 0 && err.empty()) err = util::StrCat("recorder: closing ", path, " failed");
+  if (!err.empty() && write_error_.empty()) write_error_ = std::move(err);
+}
+
+}  // namespace crewsim::transport
