@@ -151,6 +151,50 @@ TEST(GhostBoat, CsvErrorsNameFileAndLine) {
   EXPECT_THROW(LoadGhostCsv(TempPath("does_not_exist.csv")), Error);
 }
 
+// A session recording's boat_state.csv (crewsim record): every boat of the session, the
+// countdown at t < 0, columns named as the IDL fields.
+TEST(GhostBoat, ReadsOneBoatOfASessionRecording) {
+  const std::string path = TempPath("recorded_boat_state.csv");
+  std::ofstream(path) << "recv_ns,header.writer_id,header.seq,header.t_source_ns,boat_id,t,distance,speed,seat_present.0\n"
+                         "1,7,1,1,1,-0.5,0,0,0\n"      // boat 1 held in the countdown
+                         "1,8,1,1,2,-0.5,0,0,0\n"
+                         "1,7,2,1,1,0,0,0,1\n"
+                         "1,8,2,1,2,0,0,0,1\n"
+                         "1,7,3,1,1,1,2.5,4,1\n"
+                         "1,8,3,1,2,1,2,3,1\n"
+                         "1,7,4,1,1,2,6.5,4,1\n"
+                         "1,7,4,1,1,2,6.5,4,1\n";      // a repeated line: skipped
+  const std::vector<GhostSample> one = LoadGhostCsv(path, 1);
+  ASSERT_EQ(one.size(), 3u);
+  EXPECT_DOUBLE_EQ(one[0].t, 0.0);
+  EXPECT_DOUBLE_EQ(one[2].distance, 6.5);
+  const std::vector<GhostSample> two = LoadGhostCsv(path, 2);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_DOUBLE_EQ(two[1].speed, 3.0);
+  auto expect_error = [&](std::uint32_t boat, const std::string& needle) {
+    try {
+      LoadGhostCsv(path, boat);
+      ADD_FAILURE() << "no error for boat " << boat;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect_error(0, "holds boats 1, 2: give the ghost's boat_id");
+  expect_error(3, "has no boat 3 after the start (it holds 1, 2)");
+  // boat_id names a boat of a recording, not of a one-boat simulate file.
+  const std::string sim_path = TempPath("sim_ghost.csv");
+  std::ofstream(sim_path) << "t_s,distance_m,speed_mps\n0,0,0\n1,4,4\n";
+  EXPECT_EQ(LoadGhostCsv(sim_path).size(), 2u);
+  try {
+    LoadGhostCsv(sim_path, 1);
+    ADD_FAILURE() << "boat_id accepted for a simulate file";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("crewsim simulate --out"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+  std::remove(sim_path.c_str());
+}
+
 TEST(ModelCrew, SamePhysicsAsSimulate) {
   constexpr double kDistance = 100.0;
   sim::SimulateRequest req = ShortRace(kDistance);

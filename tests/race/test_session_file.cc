@@ -141,6 +141,20 @@ TEST(SessionFile, RejectsBadFilesWithFileKeyAndLine) {
   ExpectRejected("dds: {", "dds: [", {"YAML error"});
   ExpectRejected("{id: p, kind: pace, split_500m_s: 110}",
                  "{id: m, kind: model, boat: 1x, seats: [{source: line, line: x}]}", {"model crew"});
+  ExpectRejected("{id: p, kind: pace, split_500m_s: 110}", "{id: p, kind: ghost, file: r/boat_state.csv, boat_id: 1.5}",
+                 {"line 9", "boat_id: 1.5", "DDS number"});
+  ExpectRejected("{id: p, kind: pace, split_500m_s: 110}", "{id: p, kind: ghost, file: r/boat_state.csv, boat_id: 0}",
+                 {"boat_id: 0"});
+}
+
+TEST(SessionFile, GhostOfASessionRecordingNamesItsBoat) {
+  std::string text = kGood;
+  const std::string pace = "{id: p, kind: pace, split_500m_s: 110}";
+  text.replace(text.find(pace), pace.size(), "{id: p, kind: ghost, file: rec/boat_state.csv, boat_id: 3}");
+  const SessionFile s = ParseSessionText(text, "/tmp/good.yaml");
+  EXPECT_EQ(s.opponents[0].kind, OpponentKind::kGhost);
+  EXPECT_EQ(s.opponents[0].ghost_file, "/tmp/rec/boat_state.csv");
+  EXPECT_EQ(s.opponents[0].ghost_boat_id, 3);
 }
 
 TEST(SessionFile, RatesBoundsThrow) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "crewsim/physics/crew_boat_simulator.h"
@@ -76,26 +77,35 @@ OpponentState PaceBoat::Advance(double t_race) {
 
 // ---- GhostBoat --------------------------------------------------------------
 
-std::vector<GhostSample> LoadGhostCsv(const std::string& path) {
+std::vector<GhostSample> LoadGhostCsv(const std::string& path, std::uint32_t boat_id) {
   std::ifstream in(path);
   CREWSIM_THROW_UNLESS(in.good(), "ghost file ", path, ": cannot be opened");
   std::string line;
   CREWSIM_THROW_UNLESS(static_cast<bool>(std::getline(in, line)), "ghost file ", path, ": empty");
-  // Header: find the three columns by name.
-  int ct = -1, cd = -1, cv = -1, n_cols = 0;
+  // Header: find the columns by name, in either format.
+  std::map<std::string, int> col;
   {
     std::stringstream ss(line);
     std::string name;
-    for (; std::getline(ss, name, ','); ++n_cols) {
+    for (int k = 0; std::getline(ss, name, ','); ++k) {
       while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
-      if (name == "t_s") ct = n_cols;
-      if (name == "distance_m") cd = n_cols;
-      if (name == "speed_mps") cv = n_cols;
+      col.emplace(name, k);
     }
   }
-  CREWSIM_THROW_UNLESS(ct >= 0 && cd >= 0 && cv >= 0, "ghost file ", path,
-                       ", line 1: the header needs columns t_s, distance_m and speed_mps");
-  std::vector<GhostSample> out;
+  const bool simulate = col.count("t_s") && col.count("distance_m") && col.count("speed_mps");
+  const bool recording = !simulate && col.count("boat_id") && col.count("t") && col.count("distance") &&
+                         col.count("speed");
+  CREWSIM_THROW_UNLESS(simulate || recording, "ghost file ", path,
+                       ", line 1: the header needs columns t_s, distance_m and speed_mps (crewsim simulate "
+                       "--out) or boat_id, t, distance and speed (a recording's boat_state.csv)");
+  CREWSIM_THROW_UNLESS(recording || boat_id == 0, "ghost file ", path, ": boat_id ", boat_id,
+                       " is for a session recording's boat_state.csv; this file is one boat (crewsim simulate --out)");
+  const int ct = simulate ? col["t_s"] : col["t"];
+  const int cd = simulate ? col["distance_m"] : col["distance"];
+  const int cv = simulate ? col["speed_mps"] : col["speed"];
+  const int cb = recording ? col["boat_id"] : -1;
+  const auto need = static_cast<std::size_t>(std::max({ct, cd, cv, cb}));
+  std::map<std::uint32_t, std::vector<GhostSample>> boats;  // a recording: per boat id; else boat 0
   std::vector<double> row;
   for (long line_no = 2; std::getline(in, line); ++line_no) {
     if (line.empty() || line == "\r") continue;
@@ -110,15 +120,35 @@ std::vector<GhostSample> LoadGhostCsv(const std::string& path) {
       while (*p == ' ' || *p == '\r') ++p;
       if (*p == ',') ++p;
     }
-    const auto need = static_cast<std::size_t>(std::max({ct, cd, cv}));
     CREWSIM_THROW_UNLESS(row.size() > need, "ghost file ", path, ", line ", line_no, ": ", row.size(),
                          " columns, need at least ", need + 1);
     const GhostSample s{row[static_cast<std::size_t>(ct)], row[static_cast<std::size_t>(cd)],
                         row[static_cast<std::size_t>(cv)]};
     CREWSIM_THROW_UNLESS(std::isfinite(s.t) && std::isfinite(s.distance) && std::isfinite(s.speed), "ghost file ",
                          path, ", line ", line_no, ": non-finite value");
+    const auto b = recording ? static_cast<std::uint32_t>(row[static_cast<std::size_t>(cb)]) : 0u;
+    if (recording && s.t < 0.0) continue;  // the countdown: held at the line
+    std::vector<GhostSample>& out = boats[b];
     if (!out.empty() && s.t <= out.back().t) continue;  // rounded duplicate time (e.g. the finish sample)
     out.push_back(s);
+  }
+  std::vector<GhostSample> out;
+  if (recording) {
+    std::string held;
+    for (const auto& [b, v] : boats) held += StrCat(held.empty() ? "" : ", ", b);
+    CREWSIM_THROW_UNLESS(!boats.empty(), "ghost file ", path, ": no boat state after the start");
+    if (boat_id == 0) {
+      CREWSIM_THROW_UNLESS(boats.size() == 1, "ghost file ", path, " holds boats ", held,
+                           ": give the ghost's boat_id (manifest.yaml names the boats)");
+      out = std::move(boats.begin()->second);
+    } else {
+      const auto it = boats.find(boat_id);
+      CREWSIM_THROW_UNLESS(it != boats.end(), "ghost file ", path, " has no boat ", boat_id,
+                           " after the start (it holds ", held, ")");
+      out = std::move(it->second);
+    }
+  } else if (!boats.empty()) {
+    out = std::move(boats.begin()->second);
   }
   CREWSIM_THROW_UNLESS(out.size() >= 2, "ghost file ", path, ": needs at least two samples, has ", out.size());
   return out;

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -290,8 +291,15 @@ SessionFile ParseSessionText(const std::string& text, const std::string& path) {
       c.Check(n, [&] { o.pace.validate(); });
     } else if (kind == "ghost") {
       o.kind = OpponentKind::kGhost;
-      c.Keys(n, {"id", "kind", "file"}, ow);
+      c.Keys(n, {"id", "kind", "file", "boat_id"}, ow);
       o.ghost_file = c.Path(c.Str(n, "file", ow));
+      if (n["boat_id"]) {
+        const double b = c.Num(n, "boat_id", ow);
+        if (b != std::floor(b) || b < 1 || b > 1e6) {
+          c.Fail(n["boat_id"], StrCat(ow, ".boat_id: ", b, ": the boat's DDS number in the recording (1, 2, ...)"));
+        }
+        o.ghost_boat_id = static_cast<int>(b);
+      }
     } else if (kind == "model") {
       o.kind = OpponentKind::kModel;
       c.Keys(n, With({"id", "kind", "boat", "cox_mass_kg", "crew_file", "seats", "run_out_m"}, kOverrideKeys), ow);
@@ -344,7 +352,8 @@ SessionFile ParseSessionText(const std::string& text, const std::string& path) {
 std::unique_ptr<Opponent> MakeOpponent(const OpponentSpec& spec, double race_distance_m) {
   switch (spec.kind) {
     case OpponentKind::kPace: return std::make_unique<PaceBoat>(spec.id, spec.pace);
-    case OpponentKind::kGhost: return std::make_unique<GhostBoat>(spec.id, spec.ghost_file);
+    case OpponentKind::kGhost:
+      return std::make_unique<GhostBoat>(spec.id, LoadGhostCsv(spec.ghost_file, static_cast<std::uint32_t>(spec.ghost_boat_id)));
     case OpponentKind::kModel: {
       ModelCrewParams p;
       p.crew = spec.model;

@@ -12,6 +12,7 @@
 //    advanced in step with the race clock.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -89,10 +90,14 @@ struct GhostSample {
   double t = 0.0, distance = 0.0, speed = 0.0;
 };
 
-/// Reads t_s, distance_m and speed_mps from a CSV with a header row (the
-/// format of `crewsim simulate --out`; other columns are ignored). Rows whose
-/// time does not increase are skipped. Errors name the file and the line.
-std::vector<GhostSample> LoadGhostCsv(const std::string& path);
+/// Reads a boat's (t, distance, speed) from a CSV with a header row, in one of two formats
+/// (other columns are ignored):
+///  * `crewsim simulate --out`: columns t_s, distance_m, speed_mps; `boat_id` must be 0;
+///  * a session recording's boat_state.csv (`crewsim record`): columns boat_id, t,
+///    distance, speed; the rows of boat `boat_id` with t >= 0 (after the start). 0: the
+///    file must hold one boat only (the error lists the boats it holds).
+/// Rows whose time does not increase are skipped. Errors name the file and the line.
+std::vector<GhostSample> LoadGhostCsv(const std::string& path, std::uint32_t boat_id = 0);
 
 /// Replays a recording (t from its start) by cubic Hermite interpolation of
 /// (t, distance, speed). After the recording ends the ghost goes on at its
@@ -100,7 +105,8 @@ std::vector<GhostSample> LoadGhostCsv(const std::string& path);
 class GhostBoat : public Opponent {
  public:
   GhostBoat(std::string id, std::vector<GhostSample> samples);
-  GhostBoat(std::string id, const std::string& csv_path) : GhostBoat(std::move(id), LoadGhostCsv(csv_path)) {}
+  GhostBoat(std::string id, const std::string& csv_path, std::uint32_t boat_id = 0)
+      : GhostBoat(std::move(id), LoadGhostCsv(csv_path, boat_id)) {}
   double duration() const { return s_.back().t; }
 
  protected:

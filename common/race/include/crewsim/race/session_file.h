@@ -52,7 +52,9 @@ struct OpponentSpec {
   int number = 0;               ///< boat id on DDS
   OpponentKind kind = OpponentKind::kPace;
   PaceBoatParams pace;          ///< kPace
-  std::string ghost_file;       ///< kGhost: absolute path of the recording (CSV of `crewsim simulate --out`)
+  std::string ghost_file;       ///< kGhost: absolute path of the recording (CSV of `crewsim simulate --out`,
+                                ///< or a session recording's boat_state.csv)
+  int ghost_boat_id = 0;        ///< kGhost: the boat in a session recording (0: the file's only boat)
   config::CrewConfig model;     ///< kModel: its synthetic crew
   double run_out_m = 50.0;      ///< kModel: m rowed past the line
 };
