@@ -34,6 +34,7 @@ constexpr const char* kUsage =
     "  integrator one crew boat over DDS (one per crew)\n"
     "  opponents  the session's virtual opponents over DDS\n"
     "  race       race control over DDS; prints the results at the finish\n"
+    "  record     write a live session's topics to CSV files (a recording directory)\n"
 #endif
     "\n"
     "Run 'crewsim <command> --help' for the options of a command.\n";
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
   if (cmd == "simulate") return crewsim::cli::RunSimulateCommand(argc - 1, argv + 1);
   if (cmd == "rig-setup") return crewsim::cli::RunRigSetupCommand(argc - 1, argv + 1);
 #if defined(CREWSIM_HAVE_TRANSPORT) || defined(CREWSIM_HAVE_APPS)
-  for (const char* dds_cmd : {"topics", "echo", "status", "launch", "station", "integrator", "opponents", "race"}) {
+  for (const char* dds_cmd : {"topics", "echo", "status", "launch", "station", "integrator", "opponents", "race",
+                              "record"}) {
     if (cmd != dds_cmd) continue;
     // Exec crewsim-session from this binary's folder with the same arguments.
     char self[PATH_MAX];

@@ -95,7 +95,8 @@ struct SessionRun {
 
 /// Runs the session in `yaml` (domain `domain`) with the recorder on `vendor`;
 /// `edit` may change the process list (vendors per role, fault flags, extra
-/// processes). Every wait is bounded by `timeout_s`.
+/// processes). Every wait is bounded by `timeout_s`. `record_dir`: as `crewsim
+/// launch --record DIR` (a `crewsim record` process writes the session there).
 /// The two-seat crew most e2e sessions row: a 2x of two synthetic stations.
 inline const char* DuoCrewYaml() {
   return "crews:\n"
@@ -108,7 +109,7 @@ inline const char* DuoCrewYaml() {
 
 inline SessionRun RunSession(const std::string& tag, const std::string& yaml, int domain, transport::Vendor vendor,
                       const std::function<void(std::vector<race::ProcessSpec>&)>& edit = {},
-                      double timeout_s = 120.0) {
+                      double timeout_s = 120.0, const std::string& record_dir = {}) {
   SessionRun run;
   run.dir = std::filesystem::temp_directory_path() / ("crewsim_e2e_" + tag + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(run.dir);
@@ -156,6 +157,7 @@ inline SessionRun RunSession(const std::string& tag, const std::string& yaml, in
   // for more than the product's 30 ms now and then (late_dropped samples).
   lo.app.jitter_delay_s = 0.1;
   lo.exe = CREWSIM_EXE;
+  lo.record_dir = record_dir;
   auto specs = apps::BuildLaunchSpecs(run.session, lo);
   if (edit) edit(specs);
 

@@ -189,6 +189,24 @@ TEST(AppsLaunch, OneProcessPerRoleAndSeat) {
   EXPECT_EQ(std::find(specs[3].argv.begin(), specs[3].argv.end(), "--jitter-delay"), specs[3].argv.end());
 }
 
+TEST(AppsLaunch, RecordAddsARecorderFirst) {
+  const auto s = Session();
+  LaunchOptions lo;
+  lo.app.session_path = s.path;
+  lo.app.domain = 9;
+  lo.exe = "/bin/crewsim";
+  lo.record_dir = "/data/recordings/tuesday";
+  const auto specs = BuildLaunchSpecs(s, lo);
+  ASSERT_EQ(specs.size(), 6u);
+  EXPECT_EQ(specs[0].name, "recorder");  // subscribed before the others start writing
+  EXPECT_FALSE(specs[0].terminal);
+  EXPECT_EQ(specs[0].max_restarts, 0);
+  const std::vector<std::string> want{"/bin/crewsim", "record", "--session", s.path, "--domain", "9", "--speed", "1",
+                                      "--out", "/data/recordings/tuesday", "--progress", "30"};
+  EXPECT_EQ(specs[0].argv, want);
+  EXPECT_EQ(specs[1].name, "race");
+}
+
 TEST(AppsLaunch, SharedIntegratorIsOneProcessForEveryCrew) {
   auto s = Session();
   s.shared_integrator = true;

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -15,6 +16,9 @@
 #include <vector>
 
 #include "crewsim/apps/apps.h"
+#include "crewsim/race/opponents.h"
+#include "crewsim/transport/erased.h"
+#include "crewsim/transport/recorder.h"
 #include "crewsim/util/check.h"
 
 namespace crewsim::apps {
@@ -140,6 +144,20 @@ int Guard(const char* cmd, const char* usage, int argc, char** argv, const std::
   }
 }
 
+// "a,b,c" -> {"a", "b", "c"}; a usage error naming `flag` on an empty item.
+std::vector<std::string> SplitList(const std::string& flag, const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t comma = list.find(',', from);
+    const std::string item = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    if (item.empty()) throw Usage("--" + flag + " '" + list + "': empty item");
+    out.push_back(item);
+    if (comma == std::string::npos) return out;
+    from = comma + 1;
+  }
+}
+
 constexpr const char* kCommonHelp =
     "  --session FILE  the session file (deploy/sessions/*.yaml)\n"
     "  --dds V         fastdds | cyclonedds (overrides the file's dds.vendor)\n"
@@ -189,16 +207,7 @@ int RunIntegratorCommand(int argc, char** argv) {
     o.jitter_delay_s = Number(p, "jitter-delay", -1.0);
     const std::string list = Str(p, "crew");
     if (list.empty()) throw Usage("--crew ID is required");
-    std::vector<std::string> crews;
-    std::size_t from = 0;
-    for (;;) {
-      const std::size_t comma = list.find(',', from);
-      const std::string id = list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-      if (id.empty()) throw Usage("--crew '" + list + "': empty crew id");
-      crews.push_back(id);
-      if (comma == std::string::npos) break;
-      from = comma + 1;
-    }
+    const std::vector<std::string> crews = SplitList("crew", list);
     if (crews.size() > 1) {
       for (const auto& c : crews) {
         if (c == "all") throw Usage("--crew: 'all' stands alone");
@@ -233,20 +242,64 @@ int RunRaceCommand(int argc, char** argv) {
   });
 }
 
+int RunRecordCommand(int argc, char** argv) {
+  static const std::string usage =
+      std::string("usage: crewsim record --session FILE --out DIR [options]\n"
+                  "  records the session's topics: DIR/<topic>.csv (one line per sample, every\n"
+                  "  field of its IDL type) and DIR/manifest.yaml (samples, writers, losses);\n"
+                  "  stops on Ctrl-C or after --duration\n") +
+      kCommonHelp +
+      "  --out DIR       the recording directory (created; must not hold a recording)\n"
+      "  --topics LIST   comma-separated topic names (default: every topic but boat_feedback)\n"
+      "  --duration S    stop after S seconds (default: until Ctrl-C)\n"
+      "  --progress S    print what was recorded every S seconds (default 10)\n";
+  return Guard("record", usage.c_str(), argc, argv, With({"out", "topics", "duration", "progress"}),
+               [&](const Parsed& p) {
+                 const AppOptions o = Common(p);
+                 const std::string dir = Str(p, "out");
+                 if (dir.empty()) throw Usage("--out DIR is required");
+                 std::vector<std::string> topics;
+                 if (p.flags.count("topics")) topics = SplitList("topics", Str(p, "topics"));
+                 for (const auto& t : topics) {
+                   try {
+                     (void)transport::TypeIdForTopic(t);
+                   } catch (const std::exception& e) {
+                     throw Usage(std::string("--topics: ") + e.what());
+                   }
+                 }
+                 RecordApp app(o, dir, topics, Number(p, "duration", 0.0), Number(p, "progress", 10.0));
+                 return RunApp(app, "record", o);
+               });
+}
+
 int RunLaunchCommand(int argc, char** argv) {
   static const std::string usage =
       std::string("usage: crewsim launch FILE [--dds fastdds|cyclonedds] [--domain N] [--speed X]\n"
-                  "                      [--jitter-delay S] [--realtime P]\n"
+                  "                      [--jitter-delay S] [--realtime P] [--record DIR]\n"
                   "  starts every process of a session here, shows their status, stops them all\n"
                   "  on Ctrl-C or when the race ends\n") +
-      kCommonHelp + "  --jitter-delay S  the integrators' longest wait for a late seat, s (default 0.03)\n";
-  return Guard("launch", usage.c_str(), argc, argv, With({"jitter-delay"}), [&](const Parsed& p) {
+      kCommonHelp +
+      "  --jitter-delay S  the integrators' longest wait for a late seat, s (default 0.03)\n"
+      "  --record DIR    also run a recorder (crewsim record) that writes the session into DIR\n";
+  return Guard("launch", usage.c_str(), argc, argv, With({"jitter-delay", "record"}), [&](const Parsed& p) {
     LaunchOptions lo;
     lo.app = Common(p);
     lo.app.jitter_delay_s = Number(p, "jitter-delay", -1.0);
     lo.app.validate();
     const race::SessionFile s = race::LoadSessionFile(lo.app.session_path);
     lo.app.session_path = s.path;
+    if (p.flags.count("record")) {
+      if (Str(p, "record").empty()) throw Usage("--record DIR: empty directory name");
+      lo.record_dir = std::filesystem::absolute(Str(p, "record")).string();
+      transport::Recorder::CheckDirectory(lo.record_dir);  // before any process starts
+    }
+    // A ghost's recording is read when the opponents process builds it; a bad one is
+    // reported here, before ten processes start (and the opponents' restarts retry it).
+    for (const auto& op : s.opponents) {
+      if (op.kind == race::OpponentKind::kGhost) {
+        (void)race::LoadGhostCsv(op.ghost_file, static_cast<std::uint32_t>(op.ghost_boat_id));
+      }
+    }
     char exe[4096];
     const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
     CREWSIM_THROW_UNLESS(n > 0, "launch: cannot find the crewsim executable (/proc/self/exe)");

@@ -33,6 +33,13 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
     return argv;
   };
   std::vector<race::ProcessSpec> specs;
+  if (!o.record_dir.empty()) {
+    // First, so it is subscribed before the others write. Not restarted: a second
+    // recorder would find the first one's files and refuse.
+    auto argv = common("record");
+    argv.insert(argv.end(), {"--out", o.record_dir, "--progress", "30"});
+    specs.push_back({"recorder", argv, false});
+  }
   specs.push_back({"race", common("race"), true});
   if (!s.opponents.empty()) specs.push_back({"opponents", common("opponents"), false, kOpponentsRestarts});
   auto integrator = [&](const std::string& crews, const std::string& name) {

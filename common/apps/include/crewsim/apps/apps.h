@@ -13,6 +13,8 @@
 //                  id): arms, starts the countdown at once, publishes RaceState
 //                  (durable: it carries t_start_ns, the session clock), prints
 //                  the results at the finish and returns.
+//   RecordApp      the session's topics into a recording directory (one CSV
+//                  per topic and a manifest: transport::Recorder).
 //
 // Run() blocks until the work is done or Stop() (async-signal-safe: the mains
 // call it from SIGINT/SIGTERM) and returns a process exit code. Every app
@@ -129,12 +131,33 @@ class RaceApp : public App {
   AppOptions o_;
 };
 
+/// `crewsim record`: every topic of the session (or `topics`) into `dir`, until stopped
+/// or for `duration_s` (0: until stopped). Prints its progress every `progress_s`.
+/// Exit code 1 if the recorder had to drop samples or the disk refused a write.
+class RecordApp : public App {
+ public:
+  RecordApp(AppOptions o, std::string dir, std::vector<std::string> topics = {}, double duration_s = 0.0,
+            double progress_s = 10.0);
+  int Run() override;
+
+ private:
+  AppOptions o_;
+  std::string dir_;
+  std::vector<std::string> topics_;
+  double duration_s_;
+  double progress_s_;
+};
+
 /// `crewsim launch`: the processes of a session.
 struct LaunchOptions {
   AppOptions app;
   std::string exe;  ///< the crewsim executable the children run (absolute path)
+  /// --record DIR: a recorder process (`crewsim record`) writes the session into DIR
+  /// ("" = no recorder).
+  std::string record_dir;
 };
-/// race (terminal), opponents (if any), one integrator per crew (or one for all:
+/// The recorder first (if record_dir is set, so it hears every sample), race (terminal),
+/// opponents (if any), one integrator per crew (or one for all:
 /// SessionFile::shared_integrator), one station
 /// per seat; each `exe <role> --session FILE [--dds V] [--domain N] --speed S ...`.
 std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, const LaunchOptions& o);

@@ -1,5 +1,5 @@
 // The crewsim subcommands of a live session: station, integrator, opponents,
-// race and launch. Each takes argv with argv[0] = the subcommand name and
+// race, record and launch. Each takes argv with argv[0] = the subcommand name and
 // returns the exit code: 0 done, 1 failure (one line on stderr), 2 usage.
 #pragma once
 
@@ -9,6 +9,7 @@ int RunStationCommand(int argc, char** argv);
 int RunIntegratorCommand(int argc, char** argv);
 int RunOpponentsCommand(int argc, char** argv);
 int RunRaceCommand(int argc, char** argv);
+int RunRecordCommand(int argc, char** argv);
 int RunLaunchCommand(int argc, char** argv);
 
 }  // namespace crewsim::apps
