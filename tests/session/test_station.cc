@@ -202,6 +202,32 @@ TEST(Station, SyntheticSourceRowsAtTheRateAndStrokes) {
   EXPECT_GT(raw->work(), 0.0);
 }
 
+// A start delay that ends on a sample instant: the hold's end must not be lost to the
+// rounding of the substep times (it was: the local 4x's bow, start_delay_s 0.03 at
+// 100 Hz, stayed at the catch for the whole race). Every delay on a 5 ms grid, at three
+// rates: the rower leaves the catch and strokes.
+TEST(Station, SyntheticRowerStartsAfterAnyStartDelay) {
+  for (double rate : {50.0, 100.0, 1000.0}) {
+    for (int k = 0; k <= 20; ++k) {
+      physics::SyntheticRowerParams p;
+      p.start_delay_s = 0.005 * k;
+      SyntheticSourceOptions so;
+      so.sample_rate_hz = rate;
+      SyntheticStationSource src(p, physics::SyntheticRowerRig{}, so);
+      src.SetBoatSpeed(4.0);
+      SourceSample out;
+      double phi_max = -10.0;
+      for (int i = 0; i <= static_cast<int>(5.0 * rate); ++i) {
+        ASSERT_TRUE(src.Next(i / rate, &out));
+        phi_max = std::max(phi_max, out.rig.phi[0]);
+      }
+      EXPECT_GE(src.rower().strokes_started(), 2) << "start_delay_s " << p.start_delay_s << " at " << rate << " Hz";
+      EXPECT_NEAR(phi_max, physics::DegToRad(p.finish_angle_deg), 0.01)
+          << "start_delay_s " << p.start_delay_s << " at " << rate << " Hz";
+    }
+  }
+}
+
 TEST(Station, OptionBoundsThrow) {
   auto bad = [](auto edit) {
     StationOptions o;

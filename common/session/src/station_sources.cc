@@ -54,6 +54,12 @@ void SyntheticStationSource::Advance(double tau0, double tau1) {
   double tau = tau0;
   while (tau < tau1 - 1e-12) {
     const double h = std::min(h_nom, tau1 - tau);
+    // An event already due at the substep's start (g >= 0) fires here: a phase end that
+    // falls on a substep boundary can leave the previous substep at g = -1e-18 and this
+    // one at g = 0, and "g rises through zero" would then never see it (the hold of a
+    // start delay of 0.03 s at 100 Hz never ended). A new phase starts with g < 0, so
+    // this fires at most once per boundary; the bound is a guard.
+    for (int n = 0; n < 3 && rower_.EventFunction(tau, phi_) >= 0.0; ++n) rower_.OnEvent(tau, phi_, v_, W_);
     const double phi0 = phi_, W0 = W_;
     const double g0 = rower_.EventFunction(tau, phi0);
     Step(tau, h);
