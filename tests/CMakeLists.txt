@@ -42,6 +42,10 @@ endif()
 if(TARGET crewsim::session)
   crewsim_add_gtests(session LIBS crewsim::session crewsim::sim)
 endif()
+# Race reports of recordings (crewsim plot).
+if(TARGET crewsim::report)
+  crewsim_add_gtests(report LIBS crewsim::report)
+endif()
 if(TARGET transport_test_netns AND TARGET crewsim-dds-tools)
   target_compile_definitions(transport_test_netns PRIVATE
     CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")

@@ -2,8 +2,8 @@
 # subcommands; each lives in its own file and its logic in a library. The DDS
 # commands are built into the companion `crewsim-session`, which `crewsim`
 # execs, so the offline commands start without loading any DDS library.
-add_executable(crewsim main.cc simulate_command.cc rig_setup_command.cc cli_args.cc)
-target_link_libraries(crewsim PRIVATE crewsim::sim crewsim::session crewsim_warnings)
+add_executable(crewsim main.cc simulate_command.cc rig_setup_command.cc plot_command.cc cli_args.cc)
+target_link_libraries(crewsim PRIVATE crewsim::sim crewsim::session crewsim::report crewsim_warnings)
 
 add_executable(crewsim-session session_main.cc cli_args.cc)
 target_link_libraries(crewsim-session PRIVATE crewsim_warnings)

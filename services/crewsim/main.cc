@@ -1,6 +1,6 @@
 // crewsim: rowers on separate rigs row one simulated crew boat together.
 // This main only dispatches to the subcommands. The offline commands
-// (simulate, rig-setup) run here; the DDS commands live in the companion
+// (simulate, rig-setup, plot) run here; the DDS commands live in the companion
 // binary crewsim-session beside this one, which this main execs, so the
 // offline path does not load the DDS libraries (about 20 ms of start-up).
 #include <unistd.h>
@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "commands:\n"
     "  simulate   row one crew boat offline (synthetic rowers or recorded rig files)\n"
     "  rig-setup  counterbalance mass and spring setting for a SPRINT rig\n"
+    "  plot       the race report of a session recording, as an SVG file\n"
 #ifdef CREWSIM_HAVE_TRANSPORT
     "  topics     list the DDS topics of a live session\n"
     "  echo       print live samples of a DDS topic\n"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   if (cmd == "simulate") return crewsim::cli::RunSimulateCommand(argc - 1, argv + 1);
   if (cmd == "rig-setup") return crewsim::cli::RunRigSetupCommand(argc - 1, argv + 1);
+  if (cmd == "plot") return crewsim::cli::RunPlotCommand(argc - 1, argv + 1);
 #if defined(CREWSIM_HAVE_TRANSPORT) || defined(CREWSIM_HAVE_APPS)
   for (const char* dds_cmd : {"topics", "echo", "status", "launch", "station", "integrator", "opponents", "race",
                               "record"}) {

@@ -105,6 +105,21 @@ TEST(E2eRecord, SessionIsRecordedAndItsCrewRacesAgainAsAGhost) {
                                                                             ? crew_time
                                                                             : FinishTime(run, "slow"));
 
+  // The race report of the recording: both seats' drives, each a force curve.
+  const std::string cmd = std::string(CREWSIM_EXE) + " plot " + rec_dir.string() + " 2>&1";
+  std::FILE* plot = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(plot, nullptr);
+  std::string plot_out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, plot) != nullptr) plot_out += buf;
+  EXPECT_EQ(::pclose(plot), 0) << plot_out;
+  std::printf("%s", plot_out.c_str());
+  EXPECT_NE(plot_out.find("2 boats, force curves of 2 seats"), std::string::npos) << plot_out;
+  const std::string svg = ReadText(rec_dir / "report.svg");
+  EXPECT_NE(svg.find("Handle force against oar angle: duo"), std::string::npos);
+  EXPECT_NE(svg.find("seat 1 (bow): "), std::string::npos);
+  EXPECT_NE(svg.find("seat 2 (stroke): "), std::string::npos);
+
   // The recorded crew as a ghost, on the other vendor: it finishes in the crew's time.
   const int domain2 = 175;
   const std::string ghost_yaml = "session: e2e-ghost-of-recording\n"

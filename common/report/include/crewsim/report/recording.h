@@ -1,0 +1,40 @@
+// A session recording's manifest.yaml (transport::Recorder, `crewsim record`): what was
+// recorded and the session's boats by DDS number.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace crewsim::report {
+
+struct RecordedBoat {
+  std::uint32_t boat_id = 0;  ///< DDS number (the boat_id column of the CSV files)
+  std::string id;             ///< the session file's id, e.g. "team"
+  std::string kind;           ///< "crew", "pace", "ghost" or "model"
+};
+
+struct RecordedTopic {
+  std::string topic, file;
+  std::uint64_t samples = 0, writers = 0, lost = 0, dropped = 0;
+};
+
+struct Recording {
+  std::string dir;
+  std::string session;          ///< the session's name ("" if the manifest has none)
+  std::string vendor;
+  int domain = 0;
+  std::string started_utc, stopped_utc;
+  std::vector<RecordedBoat> boats;
+  std::vector<RecordedTopic> topics;
+
+  /// The boat's session id, or "boat N" if the manifest does not name it.
+  std::string BoatName(std::uint32_t boat_id) const;
+  /// Path of `topic`'s CSV file (dir/<file>); throws crewsim::Error if it was not recorded.
+  std::string TopicPath(const std::string& topic) const;
+};
+
+/// Reads dir/manifest.yaml. Throws crewsim::Error naming the file on a missing file or key.
+Recording LoadRecording(const std::string& dir);
+
+}  // namespace crewsim::report

@@ -1,0 +1,283 @@
+// The race report of a recording (race_report.h).
+#include "crewsim/report/race_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "crewsim/report/svg_chart.h"
+#include "crewsim/util/check.h"
+
+namespace crewsim::report {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// Linear interpolation of ys at x over increasing xs; NaN outside.
+double Interp(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+  if (xs.empty() || x < xs.front() || x > xs.back()) return std::nan("");
+  const auto it = std::lower_bound(xs.begin(), xs.end(), x);
+  const std::size_t k = static_cast<std::size_t>(it - xs.begin());
+  if (k == 0) return ys[0];
+  const double f = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+  return ys[k - 1] + f * (ys[k] - ys[k - 1]);
+}
+
+std::string MinSec(double s) {
+  if (!std::isfinite(s)) return "-";
+  char buf[32];
+  const int m = static_cast<int>(s / 60.0);
+  std::snprintf(buf, sizeof buf, "%d:%06.3f", m, s - 60.0 * m);
+  return buf;
+}
+std::string MinSecShort(double s) {
+  char buf[32];
+  const int m = static_cast<int>(std::floor(s / 60.0));
+  std::snprintf(buf, sizeof buf, "%d:%04.1f", m, s - 60.0 * m);
+  return buf;
+}
+}  // namespace
+
+double BoatTrack::DistanceAt(double t) const { return Interp(t_s, distance_m, t); }
+
+double BoatTrack::TimeAt(double d) const {
+  for (std::size_t k = 1; k < distance_m.size(); ++k) {
+    if (distance_m[k] >= d && distance_m[k - 1] < d) {
+      const double f = (d - distance_m[k - 1]) / (distance_m[k] - distance_m[k - 1]);
+      return t_s[k - 1] + f * (t_s[k] - t_s[k - 1]);
+    }
+  }
+  return !distance_m.empty() && distance_m.front() >= d ? t_s.front() : std::nan("");
+}
+
+std::vector<BoatTrack> BoatTracks(const CsvTable& bs) {
+  const std::size_t cb = bs.Col("boat_id"), ct = bs.Col("t"), cd = bs.Col("distance"), cv = bs.Col("speed");
+  std::map<std::uint32_t, BoatTrack> by_boat;
+  for (const auto& r : bs.rows) {
+    if (!std::isfinite(r[ct]) || r[ct] < 0.0 || !std::isfinite(r[cd])) continue;
+    BoatTrack& b = by_boat[static_cast<std::uint32_t>(r[cb])];
+    if (!b.t_s.empty() && r[ct] <= b.t_s.back()) continue;
+    b.t_s.push_back(r[ct]);
+    b.distance_m.push_back(r[cd]);
+    b.speed_mps.push_back(r[cv]);
+  }
+  std::vector<BoatTrack> out;
+  for (auto& [id, b] : by_boat) {
+    b.boat_id = id;
+    if (b.t_s.size() >= 2) out.push_back(std::move(b));
+  }
+  return out;
+}
+
+std::vector<DriveCurve> DriveCurves(const CsvTable& rs, std::uint32_t boat_id, int seat, int oar, double threshold_N) {
+  CREWSIM_THROW_UNLESS(oar == 0 || oar == 1, "DriveCurves: oar must be 0 or 1, got ", oar);
+  const std::string o = std::to_string(oar);
+  const std::size_t cb = rs.Col("boat_id"), cs = rs.Col("seat"), ct = rs.Col("t"), cp = rs.Col("phi." + o),
+                    cf = rs.Col("F_handle." + o), cvalid = rs.Col("valid");
+  std::vector<std::pair<double, DriveCurve::value_type>> samples;  // (t, (phi deg, F))
+  for (const auto& r : rs.rows) {
+    if (static_cast<std::uint32_t>(r[cb]) != boat_id || static_cast<int>(r[cs]) != seat) continue;
+    const bool valid = (static_cast<std::uint32_t>(r[cvalid]) & (1u << oar)) != 0;
+    samples.push_back({r[ct], {valid ? r[cp] * kRadToDeg : std::nan(""), valid ? r[cf] : std::nan("")}});
+  }
+  std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<DriveCurve> out;
+  DriveCurve cur;
+  auto close = [&] {
+    if (cur.size() >= 5) out.push_back(cur);
+    cur.clear();
+  };
+  for (const auto& [t, pf] : samples) {
+    if (std::isfinite(pf.first) && std::isfinite(pf.second) && pf.second > threshold_N) {
+      cur.push_back(pf);
+    } else {
+      close();
+    }
+  }
+  close();
+  return out;
+}
+
+DriveCurve MeanCurve(const std::vector<DriveCurve>& drives, double bin_deg) {
+  CREWSIM_THROW_UNLESS(bin_deg > 0.0, "MeanCurve: bin_deg must be positive, got ", bin_deg);
+  std::map<long, std::pair<double, std::set<std::size_t>>> bins;  // bin -> (sum F, drives in it)
+  std::map<long, std::size_t> count;
+  for (std::size_t k = 0; k < drives.size(); ++k) {
+    for (const auto& [phi, f] : drives[k]) {
+      const long b = static_cast<long>(std::floor(phi / bin_deg));
+      bins[b].first += f;
+      bins[b].second.insert(k);
+      ++count[b];
+    }
+  }
+  DriveCurve out;
+  for (const auto& [b, v] : bins) {
+    if (3 * v.second.size() < drives.size()) continue;
+    out.push_back({(static_cast<double>(b) + 0.5) * bin_deg, v.first / static_cast<double>(count[b])});
+  }
+  return out;
+}
+
+std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
+  const std::vector<BoatTrack> tracks = BoatTracks(ReadCsvTable(rec.TopicPath("boat_state")));
+  // Race distance and results from the last race state, if recorded.
+  double race_m = 0.0;
+  std::vector<std::string> results;
+  bool have_race = false;
+  for (const auto& t : rec.topics) have_race = have_race || (t.topic == "race_state" && t.samples > 0);
+  if (have_race) {
+    const CsvTable rs = ReadCsvTable(rec.TopicPath("race_state"));
+    std::map<double, std::vector<double>> last_by_race;  // race_id -> its last row
+    for (const auto& r : rs.rows) last_by_race[r[rs.Col("race_id")]] = r;
+    for (const auto& [race_id, r] : last_by_race) {
+      race_m = std::max(race_m, r[rs.Col("race_distance")]);
+      results.push_back(util::StrCat("Race ", static_cast<long>(race_id), ", ", r[rs.Col("race_distance")], " m:"));
+      const auto n = static_cast<std::size_t>(std::isfinite(r[rs.Col("finish_order.size")]) ? r[rs.Col("finish_order.size")] : 0);
+      double first = std::nan("");
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::string p = "finish_order." + std::to_string(k) + ".";
+        const double ft = r[rs.Col(p + "finish_time")];
+        if (k == 0) first = ft;
+        char margin[32];
+        std::snprintf(margin, sizeof margin, "+%.3f s", ft - first);
+        results.push_back(util::StrCat("  ", k + 1, ". ", rec.BoatName(static_cast<std::uint32_t>(r[rs.Col(p + "boat_id")])),
+                                       "  ", MinSec(ft), "  ", k == 0 ? "" : margin));
+      }
+      if (n == 0) results.push_back("  (no finisher recorded)");
+    }
+  }
+  if (race_m <= 0.0) {
+    for (const auto& b : tracks) race_m = std::max(race_m, b.distance_m.back());
+  }
+
+  // Marks along the course: about 40 of them, on a 5 m grid (1000 m: every 25 m), so a
+  // mark spans a few strokes and the split does not alias with the stroke cycle.
+  const double mark_m = std::max(5.0, 5.0 * std::round(race_m / 40.0 / 5.0));
+  std::vector<double> marks;
+  for (double d = mark_m; d <= race_m + 1e-9; d += mark_m) marks.push_back(d);
+  // Per boat, the time it reached each mark (NaN: it never did).
+  std::vector<std::vector<double>> t_mark(tracks.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    for (double d : marks) t_mark[i].push_back(tracks[i].TimeAt(d));
+  }
+
+  // Time behind the leader at each mark: the standard way to read a race.
+  SvgChart gap({"Time behind the leader at each mark", "distance, m", "s behind the first boat there", false, {}});
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    Series s{rec.BoatName(tracks[i].boat_id), PaletteColor(i), {0.0}, {0.0}, 2.0};
+    for (std::size_t k = 0; k < marks.size(); ++k) {
+      double first = t_mark[i][k];
+      for (const auto& other : t_mark) {
+        if (std::isfinite(other[k])) first = std::min(first, other[k]);
+      }
+      s.x.push_back(marks[k]);
+      s.y.push_back(t_mark[i][k] - first);
+    }
+    gap.Add(std::move(s));
+  }
+
+  // Split over the course: time between marks, as s per 500 m.
+  SvgChart split({util::StrCat("Split over the course, every ", mark_m, " m (faster up)"), "distance, m",
+                  "split /500 m", true, MinSecShort});
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    Series s{rec.BoatName(tracks[i].boat_id), PaletteColor(i), {}, {}, 2.0};
+    double t_prev = 0.0;
+    for (std::size_t k = 0; k < marks.size() && std::isfinite(t_mark[i][k]); ++k) {
+      s.x.push_back(marks[k] - mark_m / 2);
+      s.y.push_back(500.0 * (t_mark[i][k] - t_prev) / mark_m);
+      t_prev = t_mark[i][k];
+    }
+    // The start (from rest) is far slower than the race: splits over 1.5 x the median
+    // are not drawn, so the race's own differences stay readable.
+    std::vector<double> sorted = s.y;
+    if (!sorted.empty()) {
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+      const double median = sorted[sorted.size() / 2];
+      for (double& y : s.y) {
+        if (y > 1.5 * median) y = std::nan("");
+      }
+    }
+    split.Add(std::move(s));
+  }
+
+  // Force curves of every crew boat's seats (boats in rower_sample).
+  std::vector<std::pair<std::string, SvgChart>> force_charts;
+  RaceReportStats st;
+  st.boats = tracks.size();
+  bool have_samples = false;
+  for (const auto& t : rec.topics) have_samples = have_samples || (t.topic == "rower_sample" && t.samples > 0);
+  if (have_samples) {
+    const CsvTable rs = ReadCsvTable(rec.TopicPath("rower_sample"));
+    std::map<std::uint32_t, std::set<int>> seats;
+    const std::size_t cb = rs.Col("boat_id"), cs = rs.Col("seat");
+    for (const auto& r : rs.rows) seats[static_cast<std::uint32_t>(r[cb])].insert(static_cast<int>(r[cs]));
+    for (const auto& [boat, seat_set] : seats) {
+      SvgChart fc({util::StrCat("Handle force against oar angle: ", rec.BoatName(boat),
+                                " (oar 1 of each seat; legend: drives)"),
+                   "oar angle phi, deg (catch < 0 < finish)", "handle force, N", false, {}});
+      const int n_seats = seat_set.empty() ? 0 : *seat_set.rbegin();
+      for (int seat : seat_set) {
+        const auto drives = DriveCurves(rs, boat, seat, 0);
+        if (drives.empty()) continue;
+        ++st.seats;
+        st.drives += drives.size();
+        const char* color = PaletteColor(static_cast<std::size_t>(seat - 1));
+        for (const auto& d : drives) {
+          Series s{"", color, {}, {}, 0.8, 0.12, false};
+          for (const auto& [phi, f] : d) {
+            s.x.push_back(phi);
+            s.y.push_back(f);
+          }
+          fc.Add(std::move(s));
+        }
+        const DriveCurve mean = MeanCurve(drives);
+        std::string name = util::StrCat("seat ", seat);
+        if (seat == 1 && n_seats > 1) name += " (bow)";
+        if (seat == n_seats && n_seats > 1) name += " (stroke)";
+        Series m{util::StrCat(name, ": ", drives.size()), color, {}, {}, 2.5};
+        for (const auto& [phi, f] : mean) {
+          m.x.push_back(phi);
+          m.y.push_back(f);
+        }
+        fc.Add(std::move(m));
+      }
+      if (fc.size() > 0) force_charts.emplace_back(rec.BoatName(boat), std::move(fc));
+    }
+  }
+  if (stats != nullptr) *stats = st;
+
+  // Layout: the header and results, then the charts one below the other.
+  const double w = 1100, chart_h = 340;
+  const double header_h = 70 + 18 * static_cast<double>(results.size());
+  const double h = header_h + chart_h * static_cast<double>(2 + force_charts.size()) + 20;
+  std::string svg;
+  svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  svg += util::StrCat("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", w, "\" height=\"", h, "\" viewBox=\"0 0 ",
+                      w, " ", h, "\" font-family=\"sans-serif\">\n");
+  svg += util::StrCat("<rect width=\"", w, "\" height=\"", h, "\" fill=\"white\"/>\n");
+  svg += "<text x=\"20\" y=\"30\" font-size=\"20\" font-weight=\"bold\">" +
+         XmlEscape("crewsim race report" + (rec.session.empty() ? std::string() : ": " + rec.session)) + "</text>\n";
+  svg += "<text x=\"20\" y=\"52\" font-size=\"12\" fill=\"#555\">" +
+         XmlEscape(util::StrCat("recorded ", rec.started_utc, " to ", rec.stopped_utc, " over ", rec.vendor,
+                                ", domain ", rec.domain, " (", rec.dir, ")")) +
+         "</text>\n";
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    svg += util::StrCat("<text x=\"20\" y=\"", 76 + 18 * k, "\" font-size=\"13\" xml:space=\"preserve\">",
+                        XmlEscape(results[k]), "</text>\n");
+  }
+  double y = header_h;
+  gap.Render(svg, 0, y, w, chart_h);
+  y += chart_h;
+  split.Render(svg, 0, y, w, chart_h);
+  y += chart_h;
+  for (const auto& [name, fc] : force_charts) {
+    fc.Render(svg, 0, y, w, chart_h);
+    y += chart_h;
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+}  // namespace crewsim::report
