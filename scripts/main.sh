@@ -5,9 +5,20 @@
 # bodies and rhythm), its crew-boat integrator, a pace boat and a model crew,
 # racing 1000 m over DDS on this machine's loopback network. The results are
 # printed at the finish (about 4 minutes: the race runs in real time).
+# The session is recorded (crewsim launch --record) into
+# build/recordings/local-4x-<UTC time>/, and its race report (crewsim plot) is
+# written there as report.svg, to open in a browser.
 # Pass --dds cyclonedds to run the session on Cyclone DDS instead of Fast DDS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-exec ./build/release/services/crewsim/crewsim launch deploy/sessions/local-4x.yaml "$@"
+crewsim=./build/release/services/crewsim/crewsim
+recording="build/recordings/local-4x-$(date -u +%Y%m%dT%H%M%SZ)"
+rc=0
+"$crewsim" launch deploy/sessions/local-4x.yaml --record "$recording" "$@" || rc=$?
+if [ -f "$recording/manifest.yaml" ]; then
+  "$crewsim" plot "$recording" || rc=$((rc == 0 ? 1 : rc))
+  echo "recording: $recording (one CSV per topic; race report: $recording/report.svg)"
+fi
+exit "$rc"
