@@ -136,6 +136,12 @@ TEST(MsgCsv, NestedArraysSequencesAndStrings) {
 
 // ---- Recorder -----------------------------------------------------------------
 
+TEST(RecorderManifest, YamlQuoteEscapesQuotesAndBackslashes) {
+  EXPECT_EQ(YamlQuote("team"), "\"team\"");
+  EXPECT_EQ(YamlQuote(""), "\"\"");
+  EXPECT_EQ(YamlQuote("the \"A\" crew \\ 2"), "\"the \\\"A\\\" crew \\\\ 2\"");
+}
+
 class RecorderTest : public ::testing::TestWithParam<Vendor> {
  protected:
   void SetUp() override {

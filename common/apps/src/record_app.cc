@@ -43,12 +43,14 @@ int RecordApp::Run() {
   ro.topics = topics_;
   // The session's boats by DDS number, so a recording's boat_id columns can be read
   // (and a ghost opponent can name the boat it replays).
-  ro.manifest_extra = util::StrCat("session: \"", s.name, "\"\nsession_file: \"", s.path, "\"\nboats:\n");
+  using transport::YamlQuote;
+  ro.manifest_extra =
+      util::StrCat("session: ", YamlQuote(s.name), "\nsession_file: ", YamlQuote(s.path), "\nboats:\n");
   for (const auto& c : s.crews) {
-    ro.manifest_extra += util::StrCat("  - {boat_id: ", c.number, ", id: \"", c.id, "\", kind: crew}\n");
+    ro.manifest_extra += util::StrCat("  - {boat_id: ", c.number, ", id: ", YamlQuote(c.id), ", kind: crew}\n");
   }
   for (const auto& op : s.opponents) {
-    ro.manifest_extra += util::StrCat("  - {boat_id: ", op.number, ", id: \"", op.id, "\", kind: ",
+    ro.manifest_extra += util::StrCat("  - {boat_id: ", op.number, ", id: ", YamlQuote(op.id), ", kind: ",
                                       race::OpponentKindName(op.kind), "}\n");
   }
   transport::Recorder rec(p, ro);

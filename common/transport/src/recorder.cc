@@ -62,8 +62,19 @@ struct Recorder::Topic {
   std::string pending;
   std::uint64_t samples = 0;
   std::uint64_t dropped = 0;
-  std::string line;  // the callback's scratch line (callbacks of one reader do not overlap)
+  ~Topic() {
+    if (file != nullptr) std::fclose(file);  // a constructor that failed half-way
+  }
 };
+
+std::string YamlQuote(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
 
 namespace {
 // "2026-12-14T02:03:04.123Z" for ns since the epoch.
@@ -117,16 +128,17 @@ Recorder::Recorder(Participant& p, RecorderOptions options)
     const msg::TypeInfo& info = msg::GetTypeInfo(t->type);
     const std::size_t limit = opt_.max_pending_bytes;
     t->reader = std::make_unique<ErasedReader>(t->type, t->name, [tp, &info, limit](const void* s) {
-      tp->line.clear();
-      tp->line += std::to_string(NowNs());
-      info.csv_row(tp->line, s);
-      tp->line += '\n';
+      thread_local std::string line;  // a backend may deliver one reader's samples on several threads
+      line.clear();
+      line += std::to_string(NowNs());
+      info.csv_row(line, s);
+      line += '\n';
       std::lock_guard<std::mutex> lock(tp->mu);
-      if (tp->pending.size() + tp->line.size() > limit) {
+      if (tp->pending.size() + line.size() > limit) {
         ++tp->dropped;
         return;
       }
-      tp->pending += tp->line;
+      tp->pending += line;
       ++tp->samples;
     });
     p_.wire_reader(*t->reader, Participant::TopicQos(t->name));
@@ -218,8 +230,8 @@ void Recorder::WriteManifest() {
   const std::string path = (fs::path(opt_.dir) / kManifestName).string();
   std::string m = "# crewsim recording (crewsim record); one CSV file per topic, columns in docs/operations.md\n";
   m += util::StrCat("format: 1\nvendor: ", VendorName(config_.vendor), "\ndomain: ", config_.domain_id,
-                    "\nnetwork_profile: ", config_.network_profile, "\npartition: \"", config_.partition,
-                    "\"\nstarted_utc: ", UtcIso(started_ns_), "\nstopped_utc: ", UtcIso(stopped_ns_),
+                    "\nnetwork_profile: ", config_.network_profile, "\npartition: ", YamlQuote(config_.partition),
+                    "\nstarted_utc: ", UtcIso(started_ns_), "\nstopped_utc: ", UtcIso(stopped_ns_),
                     "\nstarted_ns: ", started_ns_, "\nstopped_ns: ", stopped_ns_, "\n");
   m += opt_.manifest_extra;
   if (m.back() != '\n') m += '\n';

@@ -56,6 +56,9 @@ struct TopicRecordStats {
   std::uint64_t dropped = 0;    ///< samples the recorder could not keep (max_pending_bytes)
 };
 
+/// `text` as a double-quoted YAML scalar (for the manifest).
+std::string YamlQuote(const std::string& text);
+
 class Recorder {
  public:
   /// Creates the directory and the files (throws crewsim::Error if it already holds a
