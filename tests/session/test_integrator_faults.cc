@@ -229,3 +229,35 @@ TEST(IntegratorOptions, BoundsThrow) {
 
 }  // namespace
 }  // namespace crewsim::test
+
+namespace crewsim {
+namespace {
+// The stroke metrics' handle work and power (l_i * integral of F dphi over the drive, per
+// cycle) against what the synthetic rowers are set to row: their power controller holds the
+// mean handle power per cycle at power_W, so once it has settled the integrator's figure,
+// computed from the samples alone, must agree.
+TEST(IntegratorStrokes, HandleWorkAndPowerMatchTheRowersSetting) {
+  test::Harness h(physics::BoatClass::k2x);
+  h.crew.seats[0].synthetic.power_W = 250.0;
+  h.crew.seats[1].synthetic.power_W = 320.0;
+  h.AddSyntheticStation(1, 11);
+  h.AddSyntheticStation(2, 12);
+  ASSERT_TRUE(h.RunUntil(40.0));
+  for (int seat = 1; seat <= 2; ++seat) {
+    const double target = *h.crew.seats[static_cast<std::size_t>(seat - 1)].synthetic.power_W;
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& m : h.strokes) {
+      if (m.seat != seat || m.figures.stroke.t_catch < 20.0) continue;  // the controller settles first
+      EXPECT_GT(m.figures.work, 0.0);
+      EXPECT_NEAR(m.figures.mean_power, m.figures.work * m.figures.rate_spm / 60.0, 1e-9);
+      sum += m.figures.mean_power;
+      ++n;
+    }
+    ASSERT_GE(n, 5) << "seat " << seat;
+    std::printf("seat %d: mean handle power %.1f W over %d strokes, set to %.0f W\n", seat, sum / n, n, target);
+    EXPECT_NEAR(sum / n, target, 0.05 * target) << "seat " << seat;
+  }
+}
+}  // namespace
+}  // namespace crewsim

@@ -140,6 +140,8 @@ msg::StrokeMetrics ToMsg(const session::StrokeMetricsOut& s, std::uint32_t boat)
   m.catch_angle = f.stroke.phi_catch;
   m.finish_angle = f.stroke.phi_finish;
   m.peak_force = f.peak_force;
+  m.work = f.work;
+  m.mean_power = f.mean_power;
   m.lambda = f.lambda_force;
   m.sync_catch_offset = s.catch_offset_ms * 1e-3;
   m.sync_finish_offset = s.finish_offset_ms * 1e-3;

@@ -54,7 +54,8 @@ void IntegratorOptions::validate() const {
 }
 
 struct IntegratorCore::Seat {
-  Seat(double rate, int lambda_strokes, double history_s) : tracker(rate, lambda_strokes, history_s) {}
+  Seat(double rate, int lambda_strokes, double history_s, double l_i)
+      : tracker(rate, lambda_strokes, history_s, l_i) {}
   physics::RecordedSeat* rs = nullptr;  // owned by the simulator (or unstarted_)
   int n_oars = 2;
   std::uint64_t owner = 0;
@@ -84,7 +85,7 @@ IntegratorCore::IntegratorCore(const config::CrewConfig& crew, const IntegratorO
   for (int i = 0; i < n; ++i) {
     const auto& rig = model_->seats[static_cast<std::size_t>(i)].rig;
     unstarted_.push_back(std::make_unique<physics::RecordedSeat>(rig.n_oars, rig.oar.l_i, rig.oar.l_b(), opt_.live));
-    seats_.emplace_back(opt_.output_rate_hz, opt_.lambda_strokes, history_s);
+    seats_.emplace_back(opt_.output_rate_hz, opt_.lambda_strokes, history_s, rig.oar.l_i);
     seats_.back().rs = unstarted_.back().get();
     seats_.back().n_oars = rig.n_oars;
   }

@@ -8,12 +8,16 @@
 
 namespace crewsim::session {
 
-SeatStrokeTracker::SeatStrokeTracker(double sample_rate_hz, int lambda_strokes, double history_s)
-    : rate_(sample_rate_hz), dt_(1.0 / sample_rate_hz), lambda_strokes_(lambda_strokes),
+SeatStrokeTracker::SeatStrokeTracker(double sample_rate_hz, int lambda_strokes, double history_s,
+                                     double handle_lever_m)
+    : rate_(sample_rate_hz), dt_(1.0 / sample_rate_hz), lambda_strokes_(lambda_strokes), lever_(handle_lever_m),
       detector_(physics::StrokeDetectorParams{}, sample_rate_hz) {
+  CREWSIM_THROW_UNLESS(std::isnan(handle_lever_m) || (handle_lever_m > 0.0 && handle_lever_m < 3.0),
+                       "SeatStrokeTracker: handle_lever_m = ", handle_lever_m, " m: must be in (0, 3) or NaN");
   const auto n = static_cast<std::size_t>(std::ceil(history_s * sample_rate_hz)) + 2;
   F_.assign(n, 0.0);
   v_.assign(n, 0.0);
+  phi_.assign(n, 0.0);
   scratch_.reserve(n);
 }
 
@@ -26,6 +30,7 @@ std::optional<StrokeFigures> SeatStrokeTracker::Push(long long k, double phi, do
   const auto slot = static_cast<std::size_t>(k % static_cast<long long>(F_.size()));
   F_[slot] = F;
   v_[slot] = v;
+  phi_[slot] = phi;
   k_last_ = k;
   const auto stroke = detector_.Push(static_cast<double>(k) * dt_, phi);
   if (!stroke) return std::nullopt;
@@ -41,13 +46,19 @@ std::optional<StrokeFigures> SeatStrokeTracker::Push(long long k, double phi, do
   f.recovery_time = s.t_next_catch - s.t_finish;
   f.drive_ratio = f.drive_time / T;
   f.peak_force = 0.0;
-  double v_sum = 0.0;
+  double v_sum = 0.0, integral_F_dphi = 0.0;
   long long n_v = 0;
-  for (long long i = std::max(kc, k_last_ - static_cast<long long>(F_.size()) + 1); i < kn; ++i) {
+  const long long k_first = std::max(kc, k_last_ - static_cast<long long>(F_.size()) + 1);
+  for (long long i = k_first; i < kn; ++i) {
     if (i <= kf) f.peak_force = std::max(f.peak_force, At(F_, i));
+    if (i > k_first && i <= kf) {
+      integral_F_dphi += 0.5 * (At(F_, i) + At(F_, i - 1)) * (At(phi_, i) - At(phi_, i - 1));
+    }
     v_sum += At(v_, i);
     ++n_v;
   }
+  f.work = lever_ * integral_F_dphi;  // NaN without a lever
+  f.mean_power = f.work / T;
   f.mean_speed = n_v > 0 ? v_sum / static_cast<double>(n_v) : 0.0;
   f.split_500 = f.mean_speed > 0.1 ? 500.0 / f.mean_speed : 0.0;
   // (31)-(32) over the recent strokes still held in the ring.
