@@ -2,6 +2,8 @@
 # Installs every system package crewsim needs on Debian 12, and nothing else.
 # Idempotent: packages already installed are skipped, and apt-get runs only when
 # something is missing. Run as root (or with sudo available).
+#   --with-browser  also headless Chromium, for the test that loads the coach
+#                   console in a real browser (scripts/test.sh passes it)
 set -euo pipefail
 
 PACKAGES=(
@@ -13,6 +15,12 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev
   iproute2 procps python3
 )
+if [ "${1:-}" = "--with-browser" ]; then
+  PACKAGES+=(chromium)
+elif [ -n "${1:-}" ]; then
+  echo "install-deps: unknown option '$1' (only --with-browser)" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

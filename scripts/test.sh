@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Every test on a fresh Debian 12 machine: installs what is missing, builds,
 # and runs the whole ctest suite (unit, integration, CLI, DDS; the
-# network-namespace tests need root and say so when skipped).
+# network-namespace tests need root and say so when skipped; Chromium is
+# installed for the coach console's real-browser test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh --with-browser
 bash scripts/build.sh
 cd build/release
 ctest --output-on-failure -j 2 --timeout 600

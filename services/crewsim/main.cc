@@ -36,6 +36,7 @@ constexpr const char* kUsage =
     "  opponents  the session's virtual opponents over DDS\n"
     "  race       race control over DDS; prints the results at the finish\n"
     "  record     write a live session's topics to CSV files (a recording directory)\n"
+    "  gateway    the coach console: a live web page of the session\n"
 #endif
     "\n"
     "Run 'crewsim <command> --help' for the options of a command.\n";
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
   if (cmd == "plot") return crewsim::cli::RunPlotCommand(argc - 1, argv + 1);
 #if defined(CREWSIM_HAVE_TRANSPORT) || defined(CREWSIM_HAVE_APPS)
   for (const char* dds_cmd : {"topics", "echo", "status", "launch", "station", "integrator", "opponents", "race",
-                              "record"}) {
+                              "record", "gateway"}) {
     if (cmd != dds_cmd) continue;
     // Exec crewsim-session from this binary's folder with the same arguments.
     char self[PATH_MAX];

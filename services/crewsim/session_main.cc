@@ -1,5 +1,5 @@
 // crewsim-session: the DDS commands of crewsim (topics, echo, status, launch,
-// station, integrator, opponents, race, record). Users run them as `crewsim <command>`;
+// station, integrator, opponents, race, record, gateway). Users run them as `crewsim <command>`;
 // crewsim execs this binary, which keeps the DDS libraries out of the offline
 // commands' start-up.
 #include <cstdio>
@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   if (cmd == "opponents") return crewsim::apps::RunOpponentsCommand(argc - 1, argv + 1);
   if (cmd == "race") return crewsim::apps::RunRaceCommand(argc - 1, argv + 1);
   if (cmd == "record") return crewsim::apps::RunRecordCommand(argc - 1, argv + 1);
+  if (cmd == "gateway") return crewsim::apps::RunGatewayCommand(argc - 1, argv + 1);
 #endif
   std::fprintf(stderr, "crewsim: unknown command '%s' (see crewsim --help)\n", cmd.c_str());
   return crewsim::cli::kExitUsage;

@@ -18,6 +18,9 @@
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/util/check.h"
+#include <nlohmann/json.hpp>
+
+#include "console_state.h"  // common/apps/src (white-box)
 #include "seat_clock.h"     // common/apps/src (white-box)
 #include "status_beacon.h"  // common/apps/src (white-box)
 
@@ -205,6 +208,98 @@ TEST(AppsLaunch, RecordAddsARecorderFirst) {
                                       "--out", "/data/recordings/tuesday", "--progress", "30"};
   EXPECT_EQ(specs[0].argv, want);
   EXPECT_EQ(specs[1].name, "race");
+}
+
+TEST(AppsLaunch, GatewayAddsTheCoachConsole) {
+  const auto s = Session();
+  LaunchOptions lo;
+  lo.app.session_path = s.path;
+  lo.exe = "/bin/crewsim";
+  lo.gateway_address = "0.0.0.0:8080";
+  const auto specs = BuildLaunchSpecs(s, lo);
+  ASSERT_EQ(specs.size(), 6u);
+  EXPECT_EQ(specs[0].name, "gateway");
+  EXPECT_EQ(specs[0].max_restarts, 3);  // it keeps no state: the durable topics refill it
+  const std::vector<std::string> want{"/bin/crewsim", "gateway", "--session", s.path, "--speed", "1",
+                                      "--http", "0.0.0.0:8080"};
+  EXPECT_EQ(specs[0].argv, want);
+}
+
+TEST(AppsGateway, ConsoleSnapshotNamesBoatsAndNullsWhatIsUnknown) {
+  ConsoleState c(Session());
+  const std::int64_t now = 1'800'000'000'000'000'000;
+  msg::BoatState b;
+  b.boat_id = 1;
+  b.t = 12.0;
+  b.distance = 55.5;
+  b.speed = 4.5;
+  b.split_500 = 111.1;
+  b.seat_count = 2;
+  b.seat_present = {true, false, false, false, false, false, false, false};
+  b.header.t_source_ns = now - 500'000'000;
+  c.OnBoat(b);
+  msg::BoatState older = b;
+  older.t = 11.0;
+  older.distance = 50.0;
+  c.OnBoat(older);  // reordered: ignored
+  msg::RaceState r;
+  r.race_id = 1;
+  r.phase = msg::kRaceRacing;
+  r.t_race = 12.0;
+  r.lane_count = 2;
+  r.lanes[0] = {1, 55.5, 4.5, false};
+  r.lanes[1] = {2, 60.0, 5.0, true};
+  r.finish_order.push_back({2, 2, 100.25});
+  c.OnRace(r);
+  msg::StrokeMetrics m;
+  m.boat_id = 1;
+  m.seat = 2;
+  m.stroke_index = 4;
+  m.mean_power = 250.0;
+  m.lambda = std::nan("");
+  m.catch_angle = -1.0;
+  c.OnStroke(m);
+  msg::Status st;
+  st.process = "station-duo-1@host";
+  st.role = "station";
+  st.state = msg::kProcRunning;
+  st.header.t_source_ns = now - 10'000'000'000LL;  // 10 s ago
+  c.OnStatus(st);
+
+  const nlohmann::json j = nlohmann::json::parse(c.Json(now, 3.0));
+  EXPECT_EQ(j.at("session"), "unit");
+  ASSERT_EQ(j.at("boats").size(), 2u);
+  EXPECT_EQ(j.at("boats")[0].at("name"), "duo");
+  EXPECT_EQ(j.at("boats")[0].at("distance_m"), 55.5);
+  EXPECT_NEAR(j.at("boats")[0].at("age_s").get<double>(), 0.5, 1e-9);
+  EXPECT_EQ(j.at("boats")[0].at("seat_present"), nlohmann::json::parse("[true, false]"));
+  EXPECT_EQ(j.at("boats")[1].at("name"), "pace");
+  EXPECT_FALSE(j.at("boats")[1].at("heard"));
+  const auto& race = j.at("races")[0];
+  EXPECT_EQ(race.at("name"), "heat");
+  EXPECT_EQ(race.at("phase"), "racing");
+  EXPECT_EQ(race.at("lanes")[1].at("name"), "pace");
+  EXPECT_EQ(race.at("results")[0].at("name"), "pace");
+  EXPECT_EQ(race.at("results")[0].at("time_s"), 100.25);
+  const auto& stroke = j.at("strokes")[0];
+  EXPECT_EQ(stroke.at("seat"), 2);
+  EXPECT_TRUE(stroke.at("lambda").is_null());  // NaN: JSON has none
+  EXPECT_NEAR(stroke.at("catch_angle_deg").get<double>(), -57.29578, 1e-4);
+  EXPECT_EQ(j.at("processes")[0].at("state"), "silent");  // older than the 3 s lease
+}
+
+TEST(AppsGateway, HostPortParsing) {
+  std::string host;
+  int port = -1;
+  ParseHostPort("127.0.0.1:8080", &host, &port);
+  EXPECT_EQ(host, "127.0.0.1");
+  EXPECT_EQ(port, 8080);
+  ParseHostPort("0.0.0.0:0", &host, &port);
+  EXPECT_EQ(port, 0);
+  EXPECT_THROW(ParseHostPort("8080", &host, &port), Error);
+  EXPECT_THROW(ParseHostPort("127.0.0.1:", &host, &port), Error);
+  EXPECT_THROW(ParseHostPort("127.0.0.1:http", &host, &port), Error);
+  EXPECT_THROW(ParseHostPort("127.0.0.1:70000", &host, &port), Error);
 }
 
 TEST(AppsLaunch, SharedIntegratorIsOneProcessForEveryCrew) {

@@ -272,16 +272,43 @@ int RunRecordCommand(int argc, char** argv) {
                });
 }
 
+int RunGatewayCommand(int argc, char** argv) {
+  static const std::string usage =
+      std::string("usage: crewsim gateway --session FILE [--http HOST:PORT] [options]\n"
+                  "  the coach console: a web page (open http://HOST:PORT/ in a browser) with the\n"
+                  "  course, every boat, each seat's last stroke and the processes, live;\n"
+                  "  /state.json for scripts, /events (Server-Sent Events) for the page\n") +
+      kCommonHelp +
+      "  --http HOST:PORT  where to serve (default 127.0.0.1:8080; 0.0.0.0:PORT for a club's\n"
+      "                  LAN: no TLS, no login; port 0: any free port, printed)\n"
+      "  --rate HZ       snapshots pushed to the pages per second, 0.5..50 (default 5)\n";
+  return Guard("gateway", usage.c_str(), argc, argv, With({"http", "rate"}), [&](const Parsed& p) {
+    const AppOptions o = Common(p);
+    const std::string http = Str(p, "http", "127.0.0.1:8080");
+    std::string host;
+    int port = 0;
+    try {
+      ParseHostPort(http, &host, &port);
+    } catch (const std::exception& e) {
+      throw Usage(e.what());
+    }
+    GatewayApp app(o, http, Number(p, "rate", 5.0));
+    return RunApp(app, "gateway", o);
+  });
+}
+
 int RunLaunchCommand(int argc, char** argv) {
   static const std::string usage =
       std::string("usage: crewsim launch FILE [--dds fastdds|cyclonedds] [--domain N] [--speed X]\n"
                   "                      [--jitter-delay S] [--realtime P] [--record DIR]\n"
+                  "                      [--gateway HOST:PORT]\n"
                   "  starts every process of a session here, shows their status, stops them all\n"
                   "  on Ctrl-C or when the race ends\n") +
       kCommonHelp +
       "  --jitter-delay S  the integrators' longest wait for a late seat, s (default 0.03)\n"
-      "  --record DIR    also run a recorder (crewsim record) that writes the session into DIR\n";
-  return Guard("launch", usage.c_str(), argc, argv, With({"jitter-delay", "record"}), [&](const Parsed& p) {
+      "  --record DIR    also run a recorder (crewsim record) that writes the session into DIR\n"
+      "  --gateway HOST:PORT  also run the coach console (crewsim gateway) there\n";
+  return Guard("launch", usage.c_str(), argc, argv, With({"jitter-delay", "record", "gateway"}), [&](const Parsed& p) {
     LaunchOptions lo;
     lo.app = Common(p);
     lo.app.jitter_delay_s = Number(p, "jitter-delay", -1.0);
@@ -292,6 +319,16 @@ int RunLaunchCommand(int argc, char** argv) {
       if (Str(p, "record").empty()) throw Usage("--record DIR: empty directory name");
       lo.record_dir = std::filesystem::absolute(Str(p, "record")).string();
       transport::Recorder::CheckDirectory(lo.record_dir);  // before any process starts
+    }
+    if (p.flags.count("gateway")) {
+      lo.gateway_address = Str(p, "gateway");
+      std::string host;
+      int port = 0;
+      try {
+        ParseHostPort(lo.gateway_address, &host, &port);
+      } catch (const std::exception& e) {
+        throw Usage(e.what());
+      }
     }
     // A ghost's recording is read when the opponents process builds it; a bad one is
     // reported here, before ten processes start (and the opponents' restarts retry it).

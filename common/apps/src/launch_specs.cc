@@ -9,6 +9,8 @@ namespace {
 // station joins where the race is, and an opponent's state is a function of race time.
 constexpr int kStationRestarts = 3;
 constexpr int kOpponentsRestarts = 3;
+// The console keeps no state of its own (the durable topics refill it).
+constexpr int kGatewayRestarts = 3;
 }  // namespace
 
 std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, const LaunchOptions& o) {
@@ -39,6 +41,11 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
     auto argv = common("record");
     argv.insert(argv.end(), {"--out", o.record_dir, "--progress", "30"});
     specs.push_back({"recorder", argv, false});
+  }
+  if (!o.gateway_address.empty()) {
+    auto argv = common("gateway");
+    argv.insert(argv.end(), {"--http", o.gateway_address});
+    specs.push_back({"gateway", argv, false, kGatewayRestarts});
   }
   specs.push_back({"race", common("race"), true});
   if (!s.opponents.empty()) specs.push_back({"opponents", common("opponents"), false, kOpponentsRestarts});

@@ -15,6 +15,8 @@
 //                  the results at the finish and returns.
 //   RecordApp      the session's topics into a recording directory (one CSV
 //                  per topic and a manifest: transport::Recorder).
+//   GatewayApp     the coach console: a web page, /state.json and an event
+//                  stream of the session's boats, races, strokes and processes.
 //
 // Run() blocks until the work is done or Stop() (async-signal-safe: the mains
 // call it from SIGINT/SIGTERM) and returns a process exit code. Every app
@@ -148,6 +150,23 @@ class RecordApp : public App {
   double progress_s_;
 };
 
+/// `crewsim gateway`: the coach console on `http_address` ("HOST:PORT"; port 0: any free
+/// port, printed at start), with snapshots pushed `rate_hz` times a second to the open
+/// pages. Loopback by default; 0.0.0.0:PORT serves a club's LAN (no TLS, no login).
+class GatewayApp : public App {
+ public:
+  GatewayApp(AppOptions o, std::string http_address = "127.0.0.1:8080", double rate_hz = 5.0);
+  int Run() override;
+
+ private:
+  AppOptions o_;
+  std::string http_address_;
+  double rate_hz_;
+};
+
+/// "HOST:PORT" -> host, port; throws crewsim::Error naming the flag on a bad one.
+void ParseHostPort(const std::string& address, std::string* host, int* port);
+
 /// `crewsim launch`: the processes of a session.
 struct LaunchOptions {
   AppOptions app;
@@ -155,6 +174,8 @@ struct LaunchOptions {
   /// --record DIR: a recorder process (`crewsim record`) writes the session into DIR
   /// ("" = no recorder).
   std::string record_dir;
+  /// --gateway HOST:PORT: a coach console process (`crewsim gateway`) ("" = none).
+  std::string gateway_address;
 };
 /// The recorder first (if record_dir is set, so it hears every sample), race (terminal),
 /// opponents (if any), one integrator per crew (or one for all:

@@ -1,5 +1,5 @@
 // The crewsim subcommands of a live session: station, integrator, opponents,
-// race, record and launch. Each takes argv with argv[0] = the subcommand name and
+// race, record, gateway and launch. Each takes argv with argv[0] = the subcommand name and
 // returns the exit code: 0 done, 1 failure (one line on stderr), 2 usage.
 #pragma once
 
@@ -10,6 +10,7 @@ int RunIntegratorCommand(int argc, char** argv);
 int RunOpponentsCommand(int argc, char** argv);
 int RunRaceCommand(int argc, char** argv);
 int RunRecordCommand(int argc, char** argv);
+int RunGatewayCommand(int argc, char** argv);
 int RunLaunchCommand(int argc, char** argv);
 
 }  // namespace crewsim::apps

@@ -1,0 +1,144 @@
+// ConsoleState (console_state.h).
+#include "console_state.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "crewsim/apps/messages.h"
+#include "crewsim/race/race_control.h"
+#include "crewsim/transport/cli_commands.h"
+
+namespace crewsim::apps {
+
+using nlohmann::json;
+
+void ConsoleState::OnBoat(const msg::BoatState& b) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto [it, fresh] = boats_.try_emplace(b.boat_id, b);
+  if (!fresh && b.t >= it->second.t) it->second = b;
+}
+
+void ConsoleState::OnRace(const msg::RaceState& r) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto [it, fresh] = races_.try_emplace(r.race_id, r);
+  if (!fresh && r.header.t_source_ns >= it->second.header.t_source_ns) it->second = r;
+}
+
+void ConsoleState::OnStroke(const msg::StrokeMetrics& m) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto [it, fresh] = strokes_.try_emplace({m.boat_id, m.seat}, m);
+  if (!fresh && m.stroke_index >= it->second.stroke_index) it->second = m;
+}
+
+void ConsoleState::OnStatus(const msg::Status& st) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto [it, fresh] = processes_.try_emplace(st.process, st);
+  if (!fresh && st.header.t_source_ns >= it->second.header.t_source_ns) it->second = st;
+}
+
+namespace {
+// JSON has no NaN or infinity: null instead.
+json Num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+constexpr double kRadToDeg = 180.0 / M_PI;
+}  // namespace
+
+std::string ConsoleState::Json(std::int64_t now_ns, double lease_s) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  json j;
+  j["session"] = s_.name;
+  j["wall_ns"] = now_ns;
+  auto age = [&](std::int64_t t_ns) { return t_ns > 0 ? static_cast<double>(now_ns - t_ns) * 1e-9 : -1.0; };
+  json boats = json::array();
+  auto add_boat = [&](std::uint32_t number, const std::string& id, const std::string& kind) {
+    json b{{"boat_id", number}, {"name", id}, {"kind", kind}};
+    const auto it = boats_.find(number);
+    b["heard"] = it != boats_.end();
+    if (it != boats_.end()) {
+      const msg::BoatState& s = it->second;
+      b["t"] = Num(s.t);
+      b["distance_m"] = Num(s.distance);
+      b["speed_mps"] = Num(s.speed);
+      b["split_500_s"] = Num(s.split_500);
+      b["rate_spm"] = Num(s.stroke_rate_spm);
+      b["age_s"] = age(s.header.t_source_ns);
+      json present = json::array();
+      for (int k = 0; k < s.seat_count && k < static_cast<int>(s.seat_present.size()); ++k) {
+        present.push_back(static_cast<bool>(s.seat_present[static_cast<std::size_t>(k)]));
+      }
+      b["seat_present"] = present;
+    }
+    boats.push_back(b);
+  };
+  for (const auto& c : s_.crews) add_boat(static_cast<std::uint32_t>(c.number), c.id, "crew");
+  for (const auto& o : s_.opponents) add_boat(static_cast<std::uint32_t>(o.number), o.id, race::OpponentKindName(o.kind));
+  j["boats"] = boats;
+
+  json races = json::array();
+  for (std::size_t k = 0; k < s_.races.size(); ++k) {
+    const auto number = static_cast<std::uint32_t>(k + 1);
+    json r{{"race_id", number}, {"name", s_.races[k].id}, {"distance_m", s_.races[k].distance_m}};
+    const auto it = races_.find(number);
+    r["heard"] = it != races_.end();
+    if (it != races_.end()) {
+      const msg::RaceState& st = it->second;
+      r["phase"] = race::RacePhaseName(static_cast<race::RacePhase>(st.phase));
+      r["t_race"] = Num(st.t_race);
+      json lanes = json::array();
+      for (int l = 0; l < st.lane_count && l < static_cast<int>(st.lanes.size()); ++l) {
+        const auto& ln = st.lanes[static_cast<std::size_t>(l)];
+        lanes.push_back({{"lane", l + 1},
+                         {"boat_id", ln.boat_id},
+                         {"name", BoatIdOf(s_, ln.boat_id)},
+                         {"distance_m", Num(ln.distance)},
+                         {"speed_mps", Num(ln.speed)},
+                         {"finished", ln.finished}});
+      }
+      r["lanes"] = lanes;
+      json results = json::array();
+      for (std::size_t f = 0; f < st.finish_order.size(); ++f) {
+        results.push_back({{"place", f + 1},
+                           {"name", BoatIdOf(s_, st.finish_order[f].boat_id)},
+                           {"lane", st.finish_order[f].lane},
+                           {"time_s", Num(st.finish_order[f].finish_time)}});
+      }
+      r["results"] = results;
+    }
+    races.push_back(r);
+  }
+  j["races"] = races;
+
+  json strokes = json::array();
+  for (const auto& [key, m] : strokes_) {
+    strokes.push_back({{"boat_id", m.boat_id},
+                       {"name", BoatIdOf(s_, m.boat_id)},
+                       {"seat", m.seat},
+                       {"stroke_index", m.stroke_index},
+                       {"rate_spm", Num(m.rate_spm)},
+                       {"drive_time_s", Num(m.drive_time)},
+                       {"recovery_time_s", Num(m.recovery_time)},
+                       {"catch_angle_deg", Num(m.catch_angle * kRadToDeg)},
+                       {"finish_angle_deg", Num(m.finish_angle * kRadToDeg)},
+                       {"peak_force_N", Num(m.peak_force)},
+                       {"mean_power_W", Num(m.mean_power)},
+                       {"lambda", Num(m.lambda)},
+                       {"sync_catch_ms", Num(m.sync_catch_offset * 1e3)},
+                       {"sync_finish_ms", Num(m.sync_finish_offset * 1e3)}});
+  }
+  j["strokes"] = strokes;
+
+  json procs = json::array();
+  for (const auto& [key, st] : processes_) {
+    const double a = age(st.header.t_source_ns);
+    const bool silent = lease_s > 0.0 && a > lease_s && st.state != msg::kProcStopping;
+    procs.push_back({{"process", key},
+                     {"role", st.role},
+                     {"state", silent ? "silent" : transport::ProcessStateName(st.state)},
+                     {"pid", st.pid},
+                     {"age_s", a},
+                     {"detail", st.detail}});
+  }
+  j["processes"] = procs;
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+}  // namespace crewsim::apps

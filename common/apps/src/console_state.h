@@ -1,0 +1,42 @@
+// What the coach console shows (`crewsim gateway`): the latest boat state of every boat,
+// race state of every race, stroke metrics of every seat and heartbeat of every process
+// of a session, as one JSON snapshot (the console page and /state.json read it).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include "crewsim/msg/boat_state.h"
+#include "crewsim/msg/race_state.h"
+#include "crewsim/msg/status.h"
+#include "crewsim/msg/stroke_metrics.h"
+#include "crewsim/race/session_file.h"
+
+namespace crewsim::apps {
+
+class ConsoleState {
+ public:
+  explicit ConsoleState(race::SessionFile session) : s_(std::move(session)) {}
+  // The readers' callbacks (any thread).
+  void OnBoat(const msg::BoatState& b);
+  void OnRace(const msg::RaceState& r);
+  void OnStroke(const msg::StrokeMetrics& m);
+  void OnStatus(const msg::Status& st);
+  /// The snapshot at wall time `now_ns` (ns since the epoch), as compact JSON on one line:
+  /// {session, wall_ns, boats[], races[], strokes[], processes[]} (docs/operations.md).
+  /// `lease_s`: a heartbeat older than this marks its process silent.
+  std::string Json(std::int64_t now_ns, double lease_s) const;
+
+ private:
+  race::SessionFile s_;
+  mutable std::mutex mu_;
+  std::map<std::uint32_t, msg::BoatState> boats_;
+  std::map<std::uint32_t, msg::RaceState> races_;
+  std::map<std::pair<std::uint32_t, std::uint8_t>, msg::StrokeMetrics> strokes_;
+  std::map<std::string, msg::Status> processes_;
+};
+
+}  // namespace crewsim::apps

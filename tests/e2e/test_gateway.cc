@@ -1,0 +1,243 @@
+// The coach console (`crewsim gateway`) during a real session: /state.json, the event
+// stream and the error statuses over a real loopback socket, and the page rendered by a
+// real browser (headless Chromium; skipped with the reason if it is not installed).
+// Domains 176 and 177.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "e2e_harness.h"
+
+namespace crewsim::e2e {
+namespace {
+
+using nlohmann::json;
+
+// A free TCP port on 127.0.0.1 (bound and released: the gateway binds it right after).
+int FreePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+// Sends `request` to 127.0.0.1:port and reads until the peer closes, `stop(reply)` is true
+// or `timeout_s` passes. Empty if the connection was refused.
+std::string Exchange(int port, const std::string& request, double timeout_s,
+                     const std::function<bool(const std::string&)>& stop = {}) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::string reply;
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return reply;
+  }
+  (void)!::send(fd, request.data(), request.size(), MSG_NOSIGNAL);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  char buf[8192];
+  while (std::chrono::steady_clock::now() < end && !(stop && stop(reply))) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) break;
+    reply.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return reply;
+}
+
+std::string Get(int port, const std::string& path, const std::string& method = "GET") {
+  return Exchange(port, method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n", 5.0);
+}
+std::string Body(const std::string& reply) {
+  const auto p = reply.find("\r\n\r\n");
+  return p == std::string::npos ? std::string() : reply.substr(p + 4);
+}
+
+std::string SessionYaml(int domain) {
+  return "session: e2e-gateway\n"
+         "dds: {vendor: fastdds, domain: " + std::to_string(domain) + ", network: loopback}\n"
+         "rates: {seat_sample_hz: 100, boat_state_hz: 50, race_state_hz: 10}\n" + std::string(DuoCrewYaml()) +
+         "opponents:\n"
+         "  - {id: slow, kind: pace, split_500m_s: 140}\n"
+         "races:\n"
+         "  - {id: heat, distance_m: 60, countdown_s: 3, lanes: [duo, slow], max_duration_s: 60}\n";
+}
+
+// Adds `crewsim gateway --http 127.0.0.1:PORT` with the race service's session flags.
+void AddGateway(std::vector<race::ProcessSpec>& specs, int port) {
+  for (const auto& s : specs) {
+    if (s.name != "race") continue;
+    race::ProcessSpec g = s;
+    g.name = "gateway";
+    g.terminal = false;
+    g.argv[1] = "gateway";
+    g.argv.insert(g.argv.end(), {"--http", "127.0.0.1:" + std::to_string(port)});
+    specs.insert(specs.begin(), g);
+    return;
+  }
+}
+
+TEST(E2eGateway, StateEventsAndErrorsOverHttpDuringARace) {
+  const int domain = 176;
+  const int port = FreePort();
+  std::atomic<bool> session_done{false};
+  std::vector<json> snapshots;
+  std::string events_reply, page, not_found, not_allowed;
+  std::thread client([&] {
+    // Poll /state.json until the race is over, keeping every snapshot that parses.
+    while (!session_done.load()) {
+      const std::string r = Get(port, "/state.json");
+      if (r.rfind("HTTP/1.1 200", 0) == 0) {
+        try {
+          snapshots.push_back(json::parse(Body(r)));
+        } catch (const std::exception&) {
+          ADD_FAILURE() << "state.json does not parse: " << Body(r).substr(0, 300);
+        }
+        if (events_reply.empty()) {
+          events_reply = Exchange(port, "GET /events HTTP/1.1\r\n\r\n", 10.0, [](const std::string& s) {
+            std::size_t n = 0;
+            for (auto p = s.find("\n\ndata: "); p != std::string::npos; p = s.find("\n\ndata: ", p + 1)) ++n;
+            return n >= 3;  // three events complete (each ends in a blank line)
+          });
+          page = Get(port, "/");
+          not_found = Get(port, "/nothing");
+          not_allowed = Get(port, "/state.json", "POST");
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+  });
+  const SessionRun run = RunSession("gateway", SessionYaml(domain), domain, transport::Vendor::kFastDds,
+                                    [&](std::vector<race::ProcessSpec>& specs) { AddGateway(specs, port); });
+  session_done.store(true);
+  client.join();
+  ASSERT_FALSE(run.timed_out);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_FALSE(run.Lines("gateway", "coach console at http://127.0.0.1:" + std::to_string(port) + "/").empty());
+
+  ASSERT_GT(snapshots.size(), 10u);
+  // The crew's distance grows over the snapshots, and they agree with the race state.
+  double first_d = -1.0, last_d = -1.0, max_speed = 0.0;
+  bool saw_racing = false, saw_stroke = false, saw_station = false;
+  for (const auto& j : snapshots) {
+    EXPECT_EQ(j.at("session"), "e2e-gateway");
+    ASSERT_EQ(j.at("boats").size(), 2u);
+    const json& duo = j.at("boats")[0];
+    EXPECT_EQ(duo.at("name"), "duo");
+    if (duo.at("heard") && duo.at("distance_m").is_number()) {
+      const double d = duo.at("distance_m");
+      if (first_d < 0.0) first_d = d;
+      // Forward, but not monotonic: the hull drifts back a few cm at the first catch
+      // (measured 3 cm) as the crew's bodies move.
+      EXPECT_GE(d, last_d - 0.1);
+      last_d = d;
+      max_speed = std::max(max_speed, duo.at("speed_mps").get<double>());
+    }
+    const json& race = j.at("races")[0];
+    if (race.at("heard") && race.at("phase") == "racing") saw_racing = true;
+    for (const auto& s : j.at("strokes")) {
+      if (s.at("name") == "duo" && s.at("mean_power_W").is_number()) saw_stroke = true;
+    }
+    for (const auto& p : j.at("processes")) {
+      if (p.at("role") == "station" && p.at("state") == "running") saw_station = true;
+    }
+  }
+  EXPECT_TRUE(saw_racing);
+  EXPECT_TRUE(saw_stroke);
+  EXPECT_TRUE(saw_station);
+  EXPECT_GT(last_d, first_d + 20.0) << "the console saw the crew row";
+  EXPECT_GT(max_speed, 2.0);
+
+  // The event stream: Server-Sent Events, each a snapshot.
+  ASSERT_EQ(events_reply.rfind("HTTP/1.1 200 OK", 0), 0u) << events_reply.substr(0, 200);
+  EXPECT_NE(events_reply.find("Content-Type: text/event-stream"), std::string::npos);
+  std::size_t events = 0;
+  for (auto p = events_reply.find("data: "); p != std::string::npos; p = events_reply.find("data: ", p + 1)) {
+    const auto e = events_reply.find("\n\n", p);
+    if (e == std::string::npos) break;
+    const json j = json::parse(events_reply.substr(p + 6, e - p - 6));
+    EXPECT_EQ(j.at("session"), "e2e-gateway");
+    ++events;
+  }
+  EXPECT_GE(events, 3u);
+
+  EXPECT_EQ(page.rfind("HTTP/1.1 200 OK", 0), 0u);
+  EXPECT_NE(page.find("<title>crewsim coach console</title>"), std::string::npos);
+  EXPECT_EQ(not_found.rfind("HTTP/1.1 404", 0), 0u) << not_found.substr(0, 100);
+  EXPECT_EQ(not_allowed.rfind("HTTP/1.1 405", 0), 0u) << not_allowed.substr(0, 100);
+  EXPECT_GE(run.Counter("gateway", "requests"), static_cast<long long>(snapshots.size()));
+}
+
+std::string FindChromium() {
+  for (const char* name : {"chromium", "chromium-browser", "google-chrome"}) {
+    const std::string cmd = std::string("command -v ") + name + " >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return name;
+  }
+  return {};
+}
+
+TEST(E2eGateway, ConsoleRendersInARealBrowser) {
+  const std::string chromium = FindChromium();
+  if (chromium.empty()) {
+    GTEST_SKIP() << "no chromium on this machine (scripts/install-deps.sh --with-browser installs it)";
+  }
+  const int domain = 177;
+  const int port = FreePort();
+  const auto profile = std::filesystem::temp_directory_path() / ("crewsim_e2e_chromium_" + std::to_string(::getpid()));
+  std::atomic<bool> session_done{false};
+  std::string dom;
+  std::thread browser([&] {
+    // Wait until the crew has a distance, then let the browser load the page and run its
+    // script for 3 s of virtual time (the event stream keeps the page live).
+    while (!session_done.load()) {
+      const std::string r = Get(port, "/state.json");
+      if (r.find("\"name\":\"duo\"") != std::string::npos && r.find("\"phase\":\"racing\"") != std::string::npos) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    if (session_done.load()) return;
+    const std::string cmd = "timeout 60 " + chromium +
+                            " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run"
+                            " --user-data-dir=" + profile.string() +
+                            " --virtual-time-budget=3000 --dump-dom http://127.0.0.1:" + std::to_string(port) +
+                            "/ 2>/dev/null";
+    std::FILE* f = ::popen(cmd.c_str(), "r");
+    if (f == nullptr) return;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, f) != nullptr) dom += buf;
+    ::pclose(f);
+  });
+  const SessionRun run = RunSession("gateway-browser", SessionYaml(domain), domain, transport::Vendor::kFastDds,
+                                    [&](std::vector<race::ProcessSpec>& specs) { AddGateway(specs, port); });
+  session_done.store(true);
+  browser.join();
+  std::error_code ec;
+  std::filesystem::remove_all(profile, ec);
+  ASSERT_FALSE(run.timed_out);
+  EXPECT_EQ(run.exit_code, 0);
+  ASSERT_FALSE(dom.empty()) << "the browser rendered nothing";
+  // What the page's script built from the live data (not in the HTML as served).
+  EXPECT_NE(dom.find("crewsim coach console: e2e-gateway"), std::string::npos) << dom.substr(0, 500);
+  EXPECT_NE(dom.find("<tr class=\"boat\"><td>duo</td><td>crew</td>"), std::string::npos);
+  EXPECT_NE(dom.find("<tr class=\"boat\"><td>slow</td><td>pace</td>"), std::string::npos);
+  EXPECT_NE(dom.find("Race heat, 60 m: "), std::string::npos);
+  EXPECT_NE(dom.find("<tr class=\"proc\">"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace crewsim::e2e
