@@ -158,6 +158,9 @@ inline SessionRun RunSession(const std::string& tag, const std::string& yaml, in
   lo.app.jitter_delay_s = 0.1;
   lo.exe = CREWSIM_EXE;
   lo.record_dir = record_dir;
+  // As crewsim launch: the integrators' checkpoints in a directory of this run.
+  lo.state_dir = (run.dir / "state").string();
+  std::filesystem::create_directories(lo.state_dir);
   auto specs = apps::BuildLaunchSpecs(run.session, lo);
   if (edit) edit(specs);
 

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +21,7 @@
 #include "crewsim/util/check.h"
 #include <nlohmann/json.hpp>
 
+#include "checkpoint.h"     // common/apps/src (white-box)
 #include "console_state.h"  // common/apps/src (white-box)
 #include "seat_clock.h"     // common/apps/src (white-box)
 #include "status_beacon.h"  // common/apps/src (white-box)
@@ -286,6 +288,49 @@ TEST(AppsGateway, ConsoleSnapshotNamesBoatsAndNullsWhatIsUnknown) {
   EXPECT_TRUE(stroke.at("lambda").is_null());  // NaN: JSON has none
   EXPECT_NEAR(stroke.at("catch_angle_deg").get<double>(), -57.29578, 1e-4);
   EXPECT_EQ(j.at("processes")[0].at("state"), "silent");  // older than the 3 s lease
+}
+
+TEST(AppsLaunch, WithAStateDirectoryIntegratorsCheckpointAndAreRestarted) {
+  const auto s = Session();
+  LaunchOptions lo;
+  lo.app.session_path = s.path;
+  lo.exe = "/bin/crewsim";
+  lo.state_dir = "/run/crewsim-launch-1";
+  const auto specs = BuildLaunchSpecs(s, lo);
+  ASSERT_EQ(specs[2].name, "integrator/duo");
+  EXPECT_EQ(specs[2].max_restarts, 3);
+  EXPECT_EQ(specs[2].restart_delay_s, 0.2);  // at once: the race's DNF timeout runs
+  const auto& a = specs[2].argv;
+  const auto it = std::find(a.begin(), a.end(), "--checkpoint-dir");
+  ASSERT_NE(it, a.end());
+  EXPECT_EQ(*(it + 1), "/run/crewsim-launch-1");
+  EXPECT_EQ(specs[0].max_restarts, 0);  // the race service still cannot resume
+}
+
+TEST(AppsCheckpoint, RoundTripAndOnlyTheSameRace) {
+  const auto dir = std::filesystem::temp_directory_path() / ("crewsim_ckpt_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = IntegratorCheckpointPath(dir.string(), "team");
+  EXPECT_EQ(path, (dir / "team.ckpt").string());
+  std::string why;
+  EXPECT_FALSE(LoadIntegratorCheckpoint(path, "s", "team", 42, &why));
+  EXPECT_TRUE(why.empty()) << "no file is a fresh start, not a problem";
+  IntegratorCheckpoint c{"s", "team", 42, {77.32, {371.25, 0.0123, -0.0021, 5.1, 0.01, 0.002}}};
+  ASSERT_TRUE(SaveIntegratorCheckpoint(path, c, &why)) << why;
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  const auto back = LoadIntegratorCheckpoint(path, "s", "team", 42, &why);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->point.t, 77.32);  // 17 digits: exact
+  EXPECT_EQ(back->point.hull.X, 371.25);
+  EXPECT_EQ(back->point.hull.psi, -0.0021);
+  EXPECT_EQ(back->point.hull.psi_dot, 0.002);
+  EXPECT_FALSE(LoadIntegratorCheckpoint(path, "s", "team", 43, &why));  // another race (start)
+  EXPECT_NE(why.find("from another race"), std::string::npos) << why;
+  EXPECT_FALSE(LoadIntegratorCheckpoint(path, "s", "other", 42, &why));
+  std::ofstream(path) << "crewsim-integrator-checkpoint 1\nsession s\ncrew team\nt_start_ns 42\nt 1\nhull 1 2\n";
+  EXPECT_FALSE(LoadIntegratorCheckpoint(path, "s", "team", 42, &why));
+  EXPECT_NE(why.find("damaged"), std::string::npos) << why;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(AppsGateway, HostPortParsing) {

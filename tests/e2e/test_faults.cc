@@ -250,5 +250,47 @@ TEST(E2eFaults, OpponentsCrashAndAreRestarted) {
   EXPECT_LT(worst, 0.02) << "a report off the pace boat's trajectory";
 }
 
+// The integrator dies (SIGKILL at race time 6 s) and the launcher starts it again; the
+// new one finds its predecessor's checkpoint of this race and takes the boat up there:
+// the race goes on, and the states before and after the gap are one boat.
+TEST(E2eFaults, IntegratorCrashesAndResumesFromItsCheckpoint) {
+  const int domain = 178;
+  const SessionRun run = RunSession("int-crash", SessionYaml(domain), domain, transport::Vendor::kFastDds,
+                                    [](std::vector<race::ProcessSpec>& specs) {
+                                      AddFlags(specs, "integrator/duo", {"--crash-at", "6"});
+                                    });
+  ExpectFinished(run);
+  const auto resumed = run.Lines("integrator/duo", "resuming at t = ");
+  ASSERT_EQ(resumed.size(), 1u) << "the restarted integrator did not resume";
+  const double t_resume = std::stod(resumed[0].substr(resumed[0].find("resuming at t = ") + 16));
+  EXPECT_GT(t_resume, 4.5);   // checkpoints once a second
+  EXPECT_LE(t_resume, 6.0);
+  EXPECT_FALSE(run.Lines("integrator/duo", "test fault: dying of SIGKILL").empty());
+  // The crew's states: the resumed boat starts where the old one was at t_resume (same
+  // distance and speed, a new writer) and rows on to the finish. The states from t_resume
+  // to the restart come out in a burst as the new integrator catches up with the race
+  // clock (its seats passive until their samples arrive again).
+  const msg::BoatState* at_resume_before = nullptr;
+  const msg::BoatState* at_resume_after = nullptr;
+  std::vector<const msg::BoatState*> duo;
+  for (const auto& b : run.states) {
+    if (b.boat_id == 1 && b.t > 0.0) duo.push_back(&b);
+  }
+  std::size_t from_new_writer = 0;
+  for (const auto* b : duo) {
+    if (std::abs(b->t - t_resume) < 1e-6) (at_resume_before == nullptr ? at_resume_before : at_resume_after) = b;
+    if (at_resume_after != nullptr && b->header.writer_id == at_resume_after->header.writer_id) ++from_new_writer;
+  }
+  std::printf("crew states: resumed at %.2f s, %zu states from the new integrator\n", t_resume, from_new_writer);
+  ASSERT_NE(at_resume_before, nullptr);
+  ASSERT_NE(at_resume_after, nullptr) << "the resumed integrator did not publish its first state";
+  EXPECT_NEAR(at_resume_after->distance, at_resume_before->distance, 1e-9);
+  EXPECT_NEAR(at_resume_after->speed, at_resume_before->speed, 1e-9);
+  EXPECT_NE(at_resume_after->header.writer_id, at_resume_before->header.writer_id);  // a new writer
+  EXPECT_GT(from_new_writer, 500u);
+  EXPECT_GT(duo.back()->distance, 60.0);  // it finished
+  EXPECT_GT(run.CrewCounter("integrator/duo", "duo", "accepted"), 500);
+}
+
 }  // namespace
 }  // namespace crewsim::e2e

@@ -158,6 +158,24 @@ TEST(Launcher, RestartsAFailedProcessAndTheSessionGoesOn) {
   ExpectNoneLeft(l);
 }
 
+TEST(Launcher, AProcessMayHaveItsOwnRestartDelay) {
+  Captured cap;
+  LauncherOptions o = cap.Options(30.0);  // the default delay: the test would time out on it
+  Launcher l(o);
+  ProcessSpec quick = Restartable("integrator", "echo up; exit 3", 1);
+  quick.restart_delay_s = 0.0;
+  const auto t0 = Clock::now();
+  l.Start({quick, Sh("other", "exec sleep 30")});
+  EXPECT_EQ(l.Run(), 3);  // failed twice: restarted once at once, then the session stops
+  EXPECT_LT(Seconds(t0), 10.0);
+  EXPECT_EQ(Count(cap, "integrator | up"), 2);
+  ExpectNoneLeft(l);
+  ProcessSpec bad = quick;
+  bad.restart_delay_s = 61.0;
+  Launcher l2(cap.Options(0.1));
+  EXPECT_THROW(l2.Start({bad}), Error);
+}
+
 TEST(Launcher, GivesUpAfterMaxRestarts) {
   Captured cap;
   Launcher l(cap.Options(0.05));

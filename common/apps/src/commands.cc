@@ -1,6 +1,7 @@
 // The crewsim subcommands station, integrator, opponents, race, launch (commands.h).
 #include "crewsim/apps/commands.h"
 
+#include <cerrno>
 #include <cmath>
 #include <unistd.h>
 
@@ -8,8 +9,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -201,8 +204,13 @@ int RunIntegratorCommand(int argc, char** argv) {
       std::string("usage: crewsim integrator --session FILE --crew ID[,ID...]|all [options]\n"
                   "  integrates crew boats from their stations' samples: one crew, several\n"
                   "  (comma-separated) or every crew of the session (all), in one process\n") +
-      kCommonHelp + "  --jitter-delay S  longest wait for a late seat, s (default 0.03)\n";
-  return Guard("integrator", usage.c_str(), argc, argv, With({"crew", "jitter-delay"}), [&](const Parsed& p) {
+      kCommonHelp +
+      "  --jitter-delay S  longest wait for a late seat, s (default 0.03)\n"
+      "  --checkpoint-dir DIR  write each crew's hull there 4 times a second and, started again\n"
+      "                  after a crash, resume the boats from it (crewsim launch sets it)\n"
+      "  --crash-at T    test fault: die of SIGKILL at race time T if integrating before T\n";
+  return Guard("integrator", usage.c_str(), argc, argv, With({"crew", "jitter-delay", "checkpoint-dir", "crash-at"}),
+               [&](const Parsed& p) {
     AppOptions o = Common(p);
     o.jitter_delay_s = Number(p, "jitter-delay", -1.0);
     const std::string list = Str(p, "crew");
@@ -213,7 +221,7 @@ int RunIntegratorCommand(int argc, char** argv) {
         if (c == "all") throw Usage("--crew: 'all' stands alone");
       }
     }
-    IntegratorApp app(o, crews);
+    IntegratorApp app(o, crews, Str(p, "checkpoint-dir"), Number(p, "crash-at", -1.0));
     return RunApp(app, "integrator", o);
   });
 }
@@ -342,6 +350,16 @@ int RunLaunchCommand(int argc, char** argv) {
     CREWSIM_THROW_UNLESS(n > 0, "launch: cannot find the crewsim executable (/proc/self/exe)");
     exe[n] = '\0';
     lo.exe = exe;
+    // The integrators' checkpoints live as long as this launch (an integrator that dies
+    // is started again and resumes from them).
+    std::string state_tmpl = (std::filesystem::temp_directory_path() / "crewsim-launch-XXXXXX").string();
+    CREWSIM_THROW_UNLESS(::mkdtemp(state_tmpl.data()) != nullptr, "launch: cannot create a state directory in ",
+                         std::filesystem::temp_directory_path().string(), ": ", std::strerror(errno));
+    lo.state_dir = state_tmpl;
+    const std::shared_ptr<void> state_cleanup(nullptr, [dir = lo.state_dir](void*) {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    });
     const auto specs = BuildLaunchSpecs(s, lo);
     std::printf("crewsim launch: session '%s', %zu processes, dds %s, domain %d, speed %g\n", s.name.c_str(),
                 specs.size(), lo.app.vendor ? std::string(transport::VendorName(*lo.app.vendor)).c_str()

@@ -8,6 +8,9 @@
 // next thing due without a sample: a state on the jitter delay
 // (IntegratorCore::NextDeadline), the stations' copy of a state, a held state before
 // the start (once per state period), or the stop flag (every 100 ms).
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -19,6 +22,7 @@
 #include <vector>
 
 #include "app_util.h"
+#include "checkpoint.h"
 #include "crewsim/apps/messages.h"
 #include "crewsim/apps/session_clock.h"
 #include "crewsim/util/check.h"
@@ -40,7 +44,12 @@ struct Lane {
   std::uint32_t boat = 0, race = 0;
   int n_seats = 0;
   double distance_m = 0.0;
+  const race::SessionCrew* spec = nullptr;
+  session::IntegratorOptions options;
+  session::IntegratorSinks sinks;
   std::unique_ptr<session::IntegratorCore> core;
+  bool checkpoint_checked = false;  // the start is known and a checkpoint was looked for
+  double first_step_t = -1e300;     // race time of the first integration step (--crash-at)
   std::int64_t t0 = 0;         // start signal, ns (0: not heard); set by the loop under mu
   std::int64_t next_held = 0;  // next held state before the start, ns
   bool announced = false, running = false, reported = false;
@@ -105,8 +114,9 @@ void PrintCounters(const Lane& l) {
 
 }  // namespace
 
-IntegratorApp::IntegratorApp(AppOptions o, std::vector<std::string> crews)
-    : o_(std::move(o)), crews_(std::move(crews)) {}
+IntegratorApp::IntegratorApp(AppOptions o, std::vector<std::string> crews, std::string checkpoint_dir,
+                             double crash_at)
+    : o_(std::move(o)), crews_(std::move(crews)), checkpoint_dir_(std::move(checkpoint_dir)), crash_at_(crash_at) {}
 
 int IntegratorApp::Run() {
   o_.validate();
@@ -174,10 +184,37 @@ int IntegratorApp::Run() {
     };
     sinks.seat_loads = [&loads_w, boat](const session::SeatLoadsOut& x) { loads_w->write(ToMsg(x, boat)); };
     sinks.stroke_metrics = [&stroke_w, boat](const session::StrokeMetricsOut& m) { stroke_w->write(ToMsg(m, boat)); };
+    l.spec = crew;
+    l.options = io;
+    l.sinks = sinks;
     l.core = std::make_unique<session::IntegratorCore>(crew->crew, io, sinks,
                                                        [](const std::string& line) { LogLine("integrator", line); });
     lanes.push_back(std::move(lane));
   }
+  // Checkpoints (--checkpoint-dir): each crew's hull 4 times a second, so an integrator
+  // started again after a crash takes its boats up where they were (checkpoint.h).
+  const std::int64_t checkpoint_period_ns = 250'000'000;  // a 200-byte file and a rename
+  std::int64_t next_checkpoint = 0;
+  auto checkpoint_path = [&](const Lane& l) { return IntegratorCheckpointPath(checkpoint_dir_, l.crew); };
+  // Once the start is known: a checkpoint of this race means a predecessor died; resume.
+  auto maybe_resume = [&](Lane& l) {
+    l.checkpoint_checked = true;
+    if (checkpoint_dir_.empty()) return;
+    std::string why;
+    const auto ck = LoadIntegratorCheckpoint(checkpoint_path(l), s.name, l.crew, l.t0, &why);
+    if (!ck) {
+      if (!why.empty()) LogLine(role, l.crew + ": checkpoint not used: " + why);
+      return;
+    }
+    session::IntegratorOptions io = l.options;
+    io.resume = ck->point;
+    l.core = std::make_unique<session::IntegratorCore>(l.spec->crew, io, l.sinks,
+                                                       [](const std::string& line) { LogLine("integrator", line); });
+    l.announced = l.running = true;
+    LogLine(role, l.crew + ": resuming at t = " + std::to_string(ck->point.t) + " s, " +
+                      std::to_string(ck->point.hull.X) + " m, from " + checkpoint_path(l) +
+                      " (a previous integrator of this race stopped there)");
+  };
 
   RaceWatch watch(p);
   const double held_dt = 1.0 / s.rates.boat_state_hz;
@@ -205,6 +242,14 @@ int IntegratorApp::Run() {
     if (!l.running) {  // the boat is home: nothing to integrate
       l.after_finish += l.batch.size();
       return;
+    }
+    if (crash_at_ >= 0.0) {
+      if (l.first_step_t < -1e299) l.first_step_t = now;
+      if (now >= crash_at_ && l.first_step_t < crash_at_) {
+        LogLine(role, "test fault: dying of SIGKILL at race time " + std::to_string(now) + " s");
+        std::fflush(nullptr);
+        ::kill(::getpid(), SIGKILL);
+      }
     }
     for (const auto& smp : l.batch) l.core->OnRowerSample(smp);
     l.running = l.core->Tick(now);
@@ -247,6 +292,7 @@ int IntegratorApp::Run() {
     std::int64_t wake = wall + kStopCheckNs;
     for (auto& lp : lanes) {
       Lane& l = *lp;
+      if (l.t0 != 0 && !l.checkpoint_checked) maybe_resume(l);
       step(l, wall);
       l.batch.clear();
       if (!l.announced) {
@@ -256,6 +302,17 @@ int IntegratorApp::Run() {
       }
     }
     beacon.SetState(hb.Update(lanes));
+    if (!checkpoint_dir_.empty() && wall >= next_checkpoint) {
+      next_checkpoint = wall + checkpoint_period_ns;
+      for (const auto& l : lanes) {
+        const auto rp = l->core->resume_point();
+        if (!l->running || !rp) continue;
+        std::string why;
+        if (!SaveIntegratorCheckpoint(checkpoint_path(*l), {s.name, l->crew, l->t0, *rp}, &why)) {
+          LogLine(role, l->crew + ": checkpoint not written: " + why);
+        }
+      }
+    }
     if (!feedback_due.empty()) {
       if (transport::NowNs() >= feedback_at_ns) {
         for (const auto& m : feedback_due) feedback_w->write(m);
@@ -271,6 +328,10 @@ int IntegratorApp::Run() {
   lock.unlock();
   samples_r.reset();  // no callback may touch the lanes from here on
   for (const auto& l : lanes) PrintCounters(*l);
+  // A clean stop: nothing to resume (a crash leaves the file for the restart).
+  if (!checkpoint_dir_.empty()) {
+    for (const auto& l : lanes) std::remove(checkpoint_path(*l).c_str());
+  }
   std::fflush(stdout);
   return 0;
 }

@@ -9,6 +9,12 @@ namespace {
 // station joins where the race is, and an opponent's state is a function of race time.
 constexpr int kStationRestarts = 3;
 constexpr int kOpponentsRestarts = 3;
+// An integrator resumes from its checkpoint (LaunchOptions::state_dir), at once: it
+// claims no seat from anyone (the stations' 2 s delay is the integrator's
+// claim_release_s), and the race service counts a boat silent for dnf_timeout_s (5 s of
+// race time by default) as DNF.
+constexpr int kIntegratorRestarts = 3;
+constexpr double kIntegratorRestartDelayS = 0.2;
 // The console keeps no state of its own (the durable topics refill it).
 constexpr int kGatewayRestarts = 3;
 }  // namespace
@@ -57,7 +63,10 @@ std::vector<race::ProcessSpec> BuildLaunchSpecs(const race::SessionFile& s, cons
       std::snprintf(jd, sizeof jd, "%.17g", o.app.jitter_delay_s);
       argv.insert(argv.end(), {"--jitter-delay", jd});
     }
-    specs.push_back({name, argv, false});
+    // With a checkpoint directory an integrator that fails is started again and resumes
+    // its boats from their last checkpoint; without one it cannot pick the race up.
+    if (!o.state_dir.empty()) argv.insert(argv.end(), {"--checkpoint-dir", o.state_dir});
+    specs.push_back({name, argv, false, o.state_dir.empty() ? 0 : kIntegratorRestarts, kIntegratorRestartDelayS});
   };
   if (s.shared_integrator) integrator("all", "integrator");
   for (const auto& c : s.crews) {

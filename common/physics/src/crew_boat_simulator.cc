@@ -34,6 +34,14 @@ void SimulationOptions::validate() const {
   util::RequireInRange(kObj, "rtol", rtol, 1e-10, 1e-2);
   util::RequireInRange(kObj, "atol_scale", atol_scale, 1e-6, 1e3);
   util::RequireInRange(kObj, "initial_speed_mps", initial_speed_mps, 0.0, 8.0, "m/s");
+  if (resume) {
+    util::RequireInRange(kObj, "resume.t", resume->t, 0.0, max_time_s, "s");
+    const double k = resume->t / output_interval_s;
+    CREWSIM_THROW_UNLESS(std::abs(k - std::round(k)) < 1e-6, "SimulationOptions.resume.t = ", resume->t,
+                         " s: must be an output time (a multiple of output_interval_s = ", output_interval_s, " s)");
+    const HullState& h = resume->hull;
+    for (double v : {h.X, h.Y, h.psi, h.X_dot, h.Y_dot, h.psi_dot}) util::RequireFinite(kObj, "resume.hull", v);
+  }
 }
 
 struct CrewBoatSimulator::Impl {
@@ -49,6 +57,7 @@ struct CrewBoatSimulator::Impl {
   // Run state (AdvanceTo may be called many times).
   double t_now = 0.0;
   long k_out = 1;
+  ResumePoint last_out;  // hull at the last output sample
   bool started = false, done = false;
   long steps_before = 0, rhs_before = 0, fails_before = 0;  // counters reset on ReInit
   SimulationStats stats;
@@ -203,8 +212,20 @@ CrewBoatSimulator::CrewBoatSimulator(std::shared_ptr<const CrewBoatModel> model,
   s[3] = options.initial_speed_mps * std::cos(eq.psi);
   s[4] = options.initial_speed_mps * std::sin(eq.psi);
   m.rest_height = eq.y_H;
+  if (options.resume) {
+    const HullState& h = options.resume->hull;
+    s[0] = h.X;
+    s[1] = h.Y;
+    s[2] = h.psi;
+    s[3] = h.X_dot;
+    s[4] = h.Y_dot;
+    s[5] = h.psi_dot;
+    m.t_now = options.resume->t;
+    m.k_out = std::lround(options.resume->t / options.output_interval_s) + 1;
+  }
+  m.last_out = ResumePoint{m.t_now, m.Hull(s)};
 
-  m.mem = ERKStepCreate(&Impl::Rhs, 0.0, m.y, m.ctx);
+  m.mem = ERKStepCreate(&Impl::Rhs, m.t_now, m.y, m.ctx);
   CREWSIM_THROW_UNLESS(m.mem != nullptr, "ERKStepCreate failed");
   Check(ERKStepSetUserData(m.mem, &m), "ERKStepSetUserData");
   // Absolute tolerances per component, about 1e-4 of each one's stroke-cycle
@@ -283,9 +304,11 @@ void CrewBoatSimulator::Impl::EmitOutputs(double t_from, double t_to, const Samp
     if (t_out > t_from + 1e-12 || k_out == 0) {
       if (std::abs(t_out - t_now) < 1e-12) {
         Fill(t_now, s, false, &sample);
+        last_out = ResumePoint{t_out, Hull(s)};
       } else {
         Check(ERKStepGetDky(mem, t_out, 0, ytmp), "ERKStepGetDky");
         Fill(t_out, N_VGetArrayPointer(ytmp), true, &sample);
+        last_out = ResumePoint{t_out, Hull(N_VGetArrayPointer(ytmp))};
       }
       if (!model->hgv->InRange(sample.heave + rest_height, sample.pitch)) ++stats.hgv_out_of_range;
       if (cb) cb(sample);
@@ -380,6 +403,7 @@ SimulationStats CrewBoatSimulator::Run(const SampleCallback& on_sample) {
 
 const SimulationStats& CrewBoatSimulator::stats() const { return impl_->stats; }
 const BoatSample& CrewBoatSimulator::last_sample() const { return impl_->sample; }
+ResumePoint CrewBoatSimulator::resume_point() const { return impl_->last_out; }
 double CrewBoatSimulator::time() const { return impl_->t_now; }
 
 }  // namespace crewsim::physics

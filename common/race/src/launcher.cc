@@ -133,6 +133,8 @@ void Launcher::Start(const std::vector<ProcessSpec>& specs) {
     CREWSIM_THROW_UNLESS(!spec.argv.empty(), "launcher: process '", spec.name, "' has an empty command");
     CREWSIM_THROW_UNLESS(spec.max_restarts >= 0 && spec.max_restarts <= 100, "launcher: process '", spec.name,
                          "': max_restarts = ", spec.max_restarts, " must be in [0, 100]");
+    CREWSIM_THROW_UNLESS(spec.restart_delay_s < 0.0 || spec.restart_delay_s <= 60.0, "launcher: process '", spec.name,
+                         "': restart_delay_s = ", spec.restart_delay_s, " must be in [0, 60] (or < 0: the default)");
   }
   for (const auto& spec : specs) {
     Child c;
@@ -289,7 +291,8 @@ bool Launcher::ReapOnce() {
     if (stop_step_ == 0 && failed && !c.spec.terminal && c.status.restarts < c.spec.max_restarts) {
       c.status.restart_pending = true;
       c.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(opt_.restart_delay_s));
+                                        std::chrono::duration<double>(
+                                            c.spec.restart_delay_s >= 0.0 ? c.spec.restart_delay_s : opt_.restart_delay_s));
     }
     Notify();
     if (stop_step_ == 0 && !c.status.restart_pending && (c.spec.terminal || (opt_.stop_on_failure && failed)))

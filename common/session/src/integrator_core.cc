@@ -96,7 +96,15 @@ IntegratorCore::IntegratorCore(const config::CrewConfig& crew, const IntegratorO
 
 IntegratorCore::~IntegratorCore() = default;
 
-double IntegratorCore::integrated_time() const { return sim_ ? sim_->time() : 0.0; }
+double IntegratorCore::integrated_time() const {
+  if (sim_) return sim_->time();
+  return opt_.resume ? opt_.resume->t : 0.0;
+}
+
+std::optional<physics::ResumePoint> IntegratorCore::resume_point() const {
+  if (!sim_) return std::nullopt;
+  return sim_->resume_point();
+}
 
 double IntegratorCore::NextDeadline() const {
   const double h = 1.0 / opt_.output_rate_hz;
@@ -178,11 +186,11 @@ SampleVerdict IntegratorCore::OnRowerSample(const RowerSampleOut& s) {
     });
     return SampleVerdict::kInvalid;
   }
-  if (sim_ && s.sample.t <= sim_->time()) {
+  if ((sim_ || opt_.resume) && s.sample.t <= integrated_time()) {
     ++counters_.late_dropped;
     log_.Log(kLogLate, now_, [&] {
       return StrCat("integrator ", opt_.crew, ": dropped a late sample for seat ", s.seat, " (t = ", s.sample.t,
-                    " s, integrated to ", sim_->time(), " s; jitter delay ", opt_.jitter_delay_s, " s)");
+                    " s, integrated to ", integrated_time(), " s; jitter delay ", opt_.jitter_delay_s, " s)");
     });
     return SampleVerdict::kLate;
   }
@@ -202,7 +210,7 @@ bool IntegratorCore::Tick(double now) {
   if (finished_) return false;
   const double t_target = TargetTime(now);
   if (!sim_) {
-    if (t_target <= 0.0) return true;
+    if (t_target <= integrated_time()) return true;
     // Start once the first samples are in, so the boat floats in the crew's
     // starting posture (as an offline run of the same samples does).
     physics::SimulationOptions so;
@@ -212,6 +220,7 @@ bool IntegratorCore::Tick(double now) {
     so.compute_loads = true;
     so.rtol = opt_.rtol;
     so.live = true;
+    so.resume = opt_.resume;
     std::vector<std::unique_ptr<physics::SeatSource>> sources;
     for (auto& u : unstarted_) sources.push_back(std::move(u));
     unstarted_.clear();

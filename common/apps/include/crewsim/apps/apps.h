@@ -102,15 +102,23 @@ class StationApp : public App {
 };
 
 /// The crew boats `crews` (session crew ids; {"all"}: every crew of the session) in
-/// one process and one DDS participant.
+/// one process and one DDS participant. `checkpoint_dir` (--checkpoint-dir): if not
+/// empty, each crew's hull state is written there 4 times a second (`<crew>.ckpt`), and a
+/// checkpoint of the same race found at the start is taken up (an integrator started
+/// again after a crash resumes its boats where they were); removed at a clean stop.
 class IntegratorApp : public App {
  public:
-  IntegratorApp(AppOptions o, std::vector<std::string> crews);
+  /// `crash_at` (test fault, --crash-at T): at race time T the process kills itself with
+  /// SIGKILL if it was integrating before T (its restart, which starts later, does not).
+  IntegratorApp(AppOptions o, std::vector<std::string> crews, std::string checkpoint_dir = {},
+                double crash_at = -1.0);
   int Run() override;
 
  private:
   AppOptions o_;
   std::vector<std::string> crews_;
+  std::string checkpoint_dir_;
+  double crash_at_;
 };
 
 class OpponentsApp : public App {
@@ -176,6 +184,9 @@ struct LaunchOptions {
   std::string record_dir;
   /// --gateway HOST:PORT: a coach console process (`crewsim gateway`) ("" = none).
   std::string gateway_address;
+  /// A directory for the integrators' checkpoints ("" = none): with one, each integrator
+  /// gets --checkpoint-dir and is started again after a failure (it resumes its boats).
+  std::string state_dir;
 };
 /// The recorder first (if record_dir is set, so it hears every sample), race (terminal),
 /// opponents (if any), one integrator per crew (or one for all:

@@ -16,6 +16,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "crewsim/physics/crew_boat_model.h"
@@ -23,6 +24,13 @@
 #include "crewsim/physics/seat_source.h"
 
 namespace crewsim::physics {
+
+/// Where a run can be taken up again: the hull's state at an output time (a live
+/// integrator's checkpoint). The seat sources start from their initial states there.
+struct ResumePoint {
+  double t = 0.0;    ///< s, an output time (a multiple of output_interval_s)
+  HullState hull;    ///< pose and rates, world frame (X is the distance from the start)
+};
 
 struct SimulationOptions {
   double distance_m = 2000.0;        ///< stop at this distance (0: run max_time_s)
@@ -35,6 +43,10 @@ struct SimulationOptions {
   /// Live inputs (rig samples arriving while the boat moves): the integrator
   /// never evaluates the right-hand side beyond the time it is advanced to.
   bool live = false;
+  /// Start at resume->t in resume->hull instead of floating at rest at t = 0 (the first
+  /// sample is at resume->t, then on the same output grid as a run from 0). The rest
+  /// height is still that of the crew's starting posture.
+  std::optional<ResumePoint> resume;
   void validate() const;
 };
 
@@ -90,6 +102,8 @@ class CrewBoatSimulator {
   double time() const;
   const SimulationStats& stats() const;
   const BoatSample& last_sample() const;
+  /// The hull at the last output sample, to resume from (SimulationOptions::resume).
+  ResumePoint resume_point() const;
 
   const CrewBoatModel& model() const;
   const SeatSource& seat(int i) const;

@@ -16,8 +16,9 @@
 //    session; a stop cancels a pending restart. `crewsim launch` gives each
 //    station and the opponents process 3 (a station that starts after the
 //    start joins the race where it is, docs/services.md; an opponent's state is
-//    a function of race time); a crashed integrator or race service still ends
-//    the session, since neither can resume a race.
+//    a function of race time), and each integrator too when it has a checkpoint
+//    directory (it resumes its boats from their last checkpoint); a crashed race
+//    service still ends the session, since it cannot resume a race.
 //  * The launcher makes itself a child subreaper (Linux), so processes a
 //    child leaves behind are reaped here; when the direct children are gone
 //    any process left in their groups is killed (SIGTERM, then SIGKILL).
@@ -38,6 +39,8 @@ struct ProcessSpec {
   std::vector<std::string> argv;   ///< argv[0] is looked up in PATH
   bool terminal = false;           ///< when it exits, the whole session stops
   int max_restarts = 0;            ///< starts again after a failure, at most this often; [0, 100]
+  /// s from a failure to the restart; < 0: LauncherOptions::restart_delay_s; [0, 60] otherwise.
+  double restart_delay_s = -1.0;
 };
 
 enum class ProcState { kNotStarted, kRunning, kExited, kSignaled };

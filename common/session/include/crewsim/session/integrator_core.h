@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,10 @@ struct IntegratorOptions {
   int lambda_strokes = 8;           ///< strokes in the live lambda; [3, 50]
   double sync_max_offset_s = 0.3;   ///< largest |offset| matched to the stroke seat's event; (0, 1] s
   double log_interval_s = 1.0;      ///< rate limit of repeated log lines, s
+  /// Take the boat up again where a previous integrator of this crew left it (its
+  /// checkpoint: resume_point()); the boat starts at resume->t, not at 0, and samples
+  /// at or before resume->t are late. The seats join as their samples arrive.
+  std::optional<physics::ResumePoint> resume;
   void validate() const;
 };
 
@@ -141,6 +146,9 @@ class IntegratorCore {
   double NextDeadline() const;
 
   double integrated_time() const;
+  /// Where this boat can be taken up again (IntegratorOptions::resume): the hull at the
+  /// last output sample; nullopt before the boat has started.
+  std::optional<physics::ResumePoint> resume_point() const;
   const IntegratorCounters& counters() const { return counters_; }
   const physics::CrewBoatModel& model() const { return *model_; }
   const BoatStateOut& last_state() const { return state_; }
