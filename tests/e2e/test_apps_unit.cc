@@ -194,12 +194,18 @@ TEST(AppsLaunch, OneProcessPerRoleAndSeat) {
   EXPECT_EQ(std::find(specs[3].argv.begin(), specs[3].argv.end(), "--jitter-delay"), specs[3].argv.end());
 }
 
-TEST(AppsLaunch, RecordAddsARecorderFirst) {
-  const auto s = Session();
+// The launch of the unit session by /bin/crewsim, nothing else set.
+LaunchOptions UnitLaunch(const race::SessionFile& s) {
   LaunchOptions lo;
   lo.app.session_path = s.path;
-  lo.app.domain = 9;
   lo.exe = "/bin/crewsim";
+  return lo;
+}
+
+TEST(AppsLaunch, RecordAddsARecorderFirst) {
+  const auto s = Session();
+  LaunchOptions lo = UnitLaunch(s);
+  lo.app.domain = 9;
   lo.record_dir = "/data/recordings/tuesday";
   const auto specs = BuildLaunchSpecs(s, lo);
   ASSERT_EQ(specs.size(), 6u);
@@ -214,9 +220,7 @@ TEST(AppsLaunch, RecordAddsARecorderFirst) {
 
 TEST(AppsLaunch, GatewayAddsTheCoachConsole) {
   const auto s = Session();
-  LaunchOptions lo;
-  lo.app.session_path = s.path;
-  lo.exe = "/bin/crewsim";
+  LaunchOptions lo = UnitLaunch(s);
   lo.gateway_address = "0.0.0.0:8080";
   const auto specs = BuildLaunchSpecs(s, lo);
   ASSERT_EQ(specs.size(), 6u);
@@ -292,9 +296,7 @@ TEST(AppsGateway, ConsoleSnapshotNamesBoatsAndNullsWhatIsUnknown) {
 
 TEST(AppsLaunch, WithAStateDirectoryIntegratorsCheckpointAndAreRestarted) {
   const auto s = Session();
-  LaunchOptions lo;
-  lo.app.session_path = s.path;
-  lo.exe = "/bin/crewsim";
+  LaunchOptions lo = UnitLaunch(s);
   lo.state_dir = "/run/crewsim-launch-1";
   const auto specs = BuildLaunchSpecs(s, lo);
   ASSERT_EQ(specs[2].name, "integrator/duo");

@@ -161,6 +161,17 @@ std::vector<std::string> SplitList(const std::string& flag, const std::string& l
   }
 }
 
+// A usage error unless `address` is HOST:PORT (ParseHostPort).
+void CheckHttpAddress(const std::string& address) {
+  std::string host;
+  int port = 0;
+  try {
+    ParseHostPort(address, &host, &port);
+  } catch (const std::exception& e) {
+    throw Usage(e.what());
+  }
+}
+
 constexpr const char* kCommonHelp =
     "  --session FILE  the session file (deploy/sessions/*.yaml)\n"
     "  --dds V         fastdds | cyclonedds (overrides the file's dds.vendor)\n"
@@ -293,13 +304,7 @@ int RunGatewayCommand(int argc, char** argv) {
   return Guard("gateway", usage.c_str(), argc, argv, With({"http", "rate"}), [&](const Parsed& p) {
     const AppOptions o = Common(p);
     const std::string http = Str(p, "http", "127.0.0.1:8080");
-    std::string host;
-    int port = 0;
-    try {
-      ParseHostPort(http, &host, &port);
-    } catch (const std::exception& e) {
-      throw Usage(e.what());
-    }
+    CheckHttpAddress(http);
     GatewayApp app(o, http, Number(p, "rate", 5.0));
     return RunApp(app, "gateway", o);
   });
@@ -330,13 +335,7 @@ int RunLaunchCommand(int argc, char** argv) {
     }
     if (p.flags.count("gateway")) {
       lo.gateway_address = Str(p, "gateway");
-      std::string host;
-      int port = 0;
-      try {
-        ParseHostPort(lo.gateway_address, &host, &port);
-      } catch (const std::exception& e) {
-        throw Usage(e.what());
-      }
+      CheckHttpAddress(lo.gateway_address);
     }
     // A ghost's recording is read when the opponents process builds it; a bad one is
     // reported here, before ten processes start (and the opponents' restarts retry it).
