@@ -20,7 +20,7 @@ constexpr const char* kHelp =
     "--record DIR) as one SVG file to open in a browser: the results, each boat's\n"
     "distance behind the leader over time, each boat's split over the course, and\n"
     "every crew seat's handle force against the oar angle (each drive faint, the\n"
-    "seat's mean curve bold).\n"
+    "seat's mean curve bold) and its handle power stroke by stroke.\n"
     "\n"
     "options:\n"
     "  --out FILE   the SVG file to write (default: RECORDING_DIR/report.svg)\n"
@@ -47,8 +47,8 @@ int RunPlotCommand(int argc, char** argv) {
     f << svg;
     f.close();
     CREWSIM_THROW_UNLESS(f.good(), "cannot write ", out);
-    std::printf("wrote %s: %zu boats, force curves of %zu seats (%zu drives)\n", out.c_str(), st.boats, st.seats,
-                st.drives);
+    std::printf("wrote %s: %zu boats, force curves of %zu seats (%zu drives), power of %zu strokes\n", out.c_str(),
+                st.boats, st.seats, st.drives, st.strokes);
     return kExitOk;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "crewsim plot: %s\n", e.what());

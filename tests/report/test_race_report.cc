@@ -41,7 +41,9 @@ class ReportTest : public ::testing::Test {
           "topics:\n"
           "  - {topic: boat_state, file: boat_state.csv, samples: 5, writers: 2, lost: 0, dropped: 0}\n"
           "  - {topic: race_state, file: race_state.csv, samples: 1, writers: 1, lost: 0, dropped: 0}\n"
-          "  - {topic: rower_sample, file: rower_sample.csv, samples: 30, writers: 1, lost: 0, dropped: 0}\n");
+          "  - {topic: rower_sample, file: rower_sample.csv, samples: 30, writers: 1, lost: 0, dropped: 0}\n"
+          "  - {topic: stroke_metrics, file: stroke_metrics.csv, samples: 3, writers: 1, lost: 0, dropped: 0}\n");
+    Write("stroke_metrics.csv", "recv_ns,boat_id,seat,t_catch,mean_power\n1,1,1,0,250\n1,1,1,2,260.5\n1,1,1,4,nan\n");
     std::string bs = "recv_ns,boat_id,t,distance,speed\n1,1,-1,0,0\n";
     for (int k = 0; k <= 25; ++k) {
       bs += "1,1," + std::to_string(k) + "," + std::to_string(5.0 * k) + ",5\n";
@@ -136,12 +138,14 @@ TEST_F(ReportTest, SvgReportHasTheResultsEveryBoatAndTheForceCurves) {
   EXPECT_EQ(st.boats, 2u);
   EXPECT_EQ(st.seats, 1u);
   EXPECT_EQ(st.drives, 3u);
+  EXPECT_EQ(st.strokes, 2u);  // the NaN power is left out
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find("crewsim race report: unit"), std::string::npos);
   EXPECT_NE(svg.find("1. fast  0:20.000"), std::string::npos) << svg.substr(0, 2000);
   EXPECT_NE(svg.find("2. slow  0:25.000  +5.000 s"), std::string::npos);
   EXPECT_NE(svg.find("Handle force against oar angle: fast"), std::string::npos);
   EXPECT_NE(svg.find("seat 1: 3"), std::string::npos);
+  EXPECT_NE(svg.find("Handle power per stroke: fast"), std::string::npos);
   // Balanced: every <g> and <text> is closed.
   auto count = [&](const std::string& tag) {
     std::size_t n = 0;

@@ -202,7 +202,7 @@ std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
     split.Add(std::move(s));
   }
 
-  // Force curves of every crew boat's seats (boats in rower_sample).
+  // Force curves of every crew boat's seats (boats in rower_sample), then their power.
   std::vector<std::pair<std::string, SvgChart>> force_charts;
   RaceReportStats st;
   st.boats = tracks.size();
@@ -244,6 +244,33 @@ std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
         fc.Add(std::move(m));
       }
       if (fc.size() > 0) force_charts.emplace_back(rec.BoatName(boat), std::move(fc));
+    }
+  }
+  // Each crew seat's handle power stroke by stroke (the integrator's stroke metrics).
+  bool have_strokes = false;
+  for (const auto& t : rec.topics) have_strokes = have_strokes || (t.topic == "stroke_metrics" && t.samples > 0);
+  if (have_strokes) {
+    const CsvTable sm = ReadCsvTable(rec.TopicPath("stroke_metrics"));
+    const std::size_t cb = sm.Col("boat_id"), cs = sm.Col("seat"), ct = sm.Col("t_catch"), cp = sm.Col("mean_power");
+    std::map<std::uint32_t, std::map<int, std::vector<std::pair<double, double>>>> power;  // boat -> seat -> (t, W)
+    for (const auto& r : sm.rows) {
+      if (!std::isfinite(r[ct]) || !std::isfinite(r[cp])) continue;
+      power[static_cast<std::uint32_t>(r[cb])][static_cast<int>(r[cs])].emplace_back(r[ct], r[cp]);
+    }
+    for (auto& [boat, seats] : power) {
+      SvgChart pc({util::StrCat("Handle power per stroke: ", rec.BoatName(boat)), "race time at the catch, s",
+                   "mean handle power over the stroke, W", false, {}});
+      for (auto& [seat, points] : seats) {
+        std::sort(points.begin(), points.end());
+        Series sr{util::StrCat("seat ", seat), PaletteColor(static_cast<std::size_t>(seat - 1)), {}, {}, 1.8};
+        for (const auto& [t, w] : points) {
+          sr.x.push_back(t);
+          sr.y.push_back(w);
+        }
+        st.strokes += points.size();
+        pc.Add(std::move(sr));
+      }
+      force_charts.emplace_back(rec.BoatName(boat), std::move(pc));
     }
   }
   if (stats != nullptr) *stats = st;

@@ -1,8 +1,8 @@
 // The race report of a session recording (`crewsim plot DIR`): one SVG file with the
-// results, each boat's distance behind the leader over time, each boat's split over the
-// course, and each crew seat's handle-force curves against the oar angle (every drive
-// faint, the seat's mean curve bold), from the recorded boat_state, race_state and
-// rower_sample files.
+// results, each boat's time behind the leader along the course, each boat's split over
+// the course, each crew seat's handle-force curves against the oar angle (every drive
+// faint, the seat's mean curve bold) and its handle power stroke by stroke, from the
+// recorded boat_state, race_state, rower_sample and stroke_metrics files.
 #pragma once
 
 #include <cstdint>
@@ -47,6 +47,7 @@ struct RaceReportStats {
   std::size_t boats = 0;    ///< boats with a track
   std::size_t seats = 0;    ///< crew seats with force curves
   std::size_t drives = 0;   ///< drives drawn
+  std::size_t strokes = 0;  ///< strokes in the power charts (recorded stroke metrics)
 };
 
 /// The report of recording `rec` as an SVG document. Throws crewsim::Error if the
