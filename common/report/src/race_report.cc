@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -102,20 +103,27 @@ std::vector<DriveCurve> DriveCurves(const CsvTable& rs, std::uint32_t boat_id, i
 
 DriveCurve MeanCurve(const std::vector<DriveCurve>& drives, double bin_deg) {
   CREWSIM_THROW_UNLESS(bin_deg > 0.0, "MeanCurve: bin_deg must be positive, got ", bin_deg);
-  std::map<long, std::pair<double, std::set<std::size_t>>> bins;  // bin -> (sum F, drives in it)
-  std::map<long, std::size_t> count;
+  struct Bin {
+    double sum_F = 0.0;
+    std::size_t samples = 0, drives = 0;
+    std::size_t last_drive = SIZE_MAX;  // the drives come in order: a new index is a new drive
+  };
+  std::map<long, Bin> bins;
   for (std::size_t k = 0; k < drives.size(); ++k) {
     for (const auto& [phi, f] : drives[k]) {
-      const long b = static_cast<long>(std::floor(phi / bin_deg));
-      bins[b].first += f;
-      bins[b].second.insert(k);
-      ++count[b];
+      Bin& b = bins[static_cast<long>(std::floor(phi / bin_deg))];
+      b.sum_F += f;
+      ++b.samples;
+      if (b.last_drive != k) {
+        ++b.drives;
+        b.last_drive = k;
+      }
     }
   }
   DriveCurve out;
   for (const auto& [b, v] : bins) {
-    if (3 * v.second.size() < drives.size()) continue;
-    out.push_back({(static_cast<double>(b) + 0.5) * bin_deg, v.first / static_cast<double>(count[b])});
+    if (3 * v.drives < drives.size()) continue;
+    out.push_back({(static_cast<double>(b) + 0.5) * bin_deg, v.sum_F / static_cast<double>(v.samples)});
   }
   return out;
 }
@@ -203,7 +211,7 @@ std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
   }
 
   // Force curves of every crew boat's seats (boats in rower_sample), then their power.
-  std::vector<std::pair<std::string, SvgChart>> force_charts;
+  std::vector<SvgChart> crew_charts;
   RaceReportStats st;
   st.boats = tracks.size();
   bool have_samples = false;
@@ -243,7 +251,7 @@ std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
         }
         fc.Add(std::move(m));
       }
-      if (fc.size() > 0) force_charts.emplace_back(rec.BoatName(boat), std::move(fc));
+      if (fc.size() > 0) crew_charts.push_back(std::move(fc));
     }
   }
   // Each crew seat's handle power stroke by stroke (the integrator's stroke metrics).
@@ -270,7 +278,7 @@ std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
         st.strokes += points.size();
         pc.Add(std::move(sr));
       }
-      force_charts.emplace_back(rec.BoatName(boat), std::move(pc));
+      crew_charts.push_back(std::move(pc));
     }
   }
   if (stats != nullptr) *stats = st;
@@ -278,7 +286,7 @@ std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
   // Layout: the header and results, then the charts one below the other.
   const double w = 1100, chart_h = 340;
   const double header_h = 70 + 18 * static_cast<double>(results.size());
-  const double h = header_h + chart_h * static_cast<double>(2 + force_charts.size()) + 20;
+  const double h = header_h + chart_h * static_cast<double>(2 + crew_charts.size()) + 20;
   std::string svg;
   svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   svg += util::StrCat("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"", w, "\" height=\"", h, "\" viewBox=\"0 0 ",
@@ -299,7 +307,7 @@ std::string RaceReportSvg(const Recording& rec, RaceReportStats* stats) {
   y += chart_h;
   split.Render(svg, 0, y, w, chart_h);
   y += chart_h;
-  for (const auto& [name, fc] : force_charts) {
+  for (const auto& fc : crew_charts) {
     fc.Render(svg, 0, y, w, chart_h);
     y += chart_h;
   }
