@@ -329,6 +329,13 @@ TEST(AppsCheckpoint, RoundTripAndOnlyTheSameRace) {
   EXPECT_FALSE(LoadIntegratorCheckpoint(path, "s", "team", 43, &why));  // another race (start)
   EXPECT_NE(why.find("from another race"), std::string::npos) << why;
   EXPECT_FALSE(LoadIntegratorCheckpoint(path, "s", "other", 42, &why));
+  // A session name with blanks (a YAML string) is read back whole.
+  IntegratorCheckpoint spaced = c;
+  spaced.session = "Club A Tuesday";
+  ASSERT_TRUE(SaveIntegratorCheckpoint(path, spaced, &why)) << why;
+  const auto spaced_back = LoadIntegratorCheckpoint(path, "Club A Tuesday", "team", 42, &why);
+  ASSERT_TRUE(spaced_back) << why;
+  EXPECT_EQ(spaced_back->point.hull.X, 371.25);
   std::ofstream(path) << "crewsim-integrator-checkpoint 1\nsession s\ncrew team\nt_start_ns 42\nt 1\nhull 1 2\n";
   EXPECT_FALSE(LoadIntegratorCheckpoint(path, "s", "team", 42, &why));
   EXPECT_NE(why.find("damaged"), std::string::npos) << why;

@@ -51,20 +51,28 @@ std::optional<IntegratorCheckpoint> LoadIntegratorCheckpoint(const std::string& 
   why->clear();
   std::ifstream in(path);
   if (!in.good()) return std::nullopt;  // none: a fresh start
-  std::string magic, key;
+  // One "key value" per line; a value is the rest of its line (a session name may hold
+  // blanks).
+  std::string line;
+  auto field = [&](const char* key, std::string* value) {
+    const std::string prefix = std::string(key) + " ";
+    if (!std::getline(in, line) || line.rfind(prefix, 0) != 0) return false;
+    *value = line.substr(prefix.size());
+    return true;
+  };
   IntegratorCheckpoint c;
-  long long t0 = 0;
-  std::getline(in, magic);
   physics::HullState& h = c.point.hull;
-  const bool parsed = magic == kMagic && (in >> key >> c.session) && key == "session" && (in >> key >> c.crew) &&
-                      key == "crew" && (in >> key >> t0) && key == "t_start_ns" && (in >> key >> c.point.t) &&
-                      key == "t" && (in >> key >> h.X >> h.Y >> h.psi >> h.X_dot >> h.Y_dot >> h.psi_dot) &&
-                      key == "hull";
+  std::string t0, t, hull;
+  const bool fields = std::getline(in, line) && line == kMagic && field("session", &c.session) &&
+                      field("crew", &c.crew) && field("t_start_ns", &t0) && field("t", &t) && field("hull", &hull);
+  std::istringstream numbers(t0 + " " + t + " " + hull);
+  long long t0_ns = 0;
+  const bool parsed = fields && (numbers >> t0_ns >> c.point.t >> h.X >> h.Y >> h.psi >> h.X_dot >> h.Y_dot >> h.psi_dot);
+  c.t_start_ns = t0_ns;
   if (!parsed) {
     *why = path + " is not an integrator checkpoint (damaged?): starting the boat afresh";
     return std::nullopt;
   }
-  c.t_start_ns = t0;
   if (c.session != session || c.crew != crew || c.t_start_ns != t_start_ns) {
     *why = util::StrCat(path, " is from another race (session ", c.session, ", crew ", c.crew, ", start ", c.t_start_ns,
                         " ns): starting the boat afresh");
