@@ -79,7 +79,7 @@ endif()
 # DDS transport: conformance suite (parameterised over every backend built), cross-vendor,
 # multi-host (network namespaces) tests. Each test uses its own DDS domain.
 if(TARGET crewsim::transport)
-  crewsim_add_gtests(transport LABEL integration UNIT test_convert test_qos_and_config
+  crewsim_add_gtests(transport LABEL integration UNIT test_convert test_qos_and_config test_port_mapping
     LIBS crewsim::transport crewsim::transport_backends crewsim::convert)
 endif()
 # DDS Security: the PKI (unit) and secured participants per vendor (integration).
@@ -102,11 +102,12 @@ endif()
 if(TARGET crewsim::report)
   crewsim_add_gtests(report LABEL unit LIBS crewsim::report)
 endif()
-if(TARGET transport_test_netns AND TARGET crewsim-dds-tools)
-  target_compile_definitions(transport_test_netns PRIVATE
-    CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")
-  add_dependencies(transport_test_netns crewsim-dds-tools)
-endif()
+foreach(t transport_test_netns transport_test_ephemeral_ports)
+  if(TARGET ${t} AND TARGET crewsim-dds-tools)
+    target_compile_definitions(${t} PRIVATE CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")
+    add_dependencies(${t} crewsim-dds-tools)
+  endif()
+endforeach()
 
 # End-to-end sessions over DDS (needs the apps and the crewsim executable).
 if(TARGET crewsim::apps AND TARGET crewsim)

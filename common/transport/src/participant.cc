@@ -1,11 +1,18 @@
 #include "crewsim/transport/participant.h"
 
+#include <cstdio>
+
+#include "crewsim/transport/port_mapping.h"
 #include "crewsim/util/check.h"
 
 namespace crewsim::transport {
 
 Participant::Participant(const ParticipantConfig& config) : config_(config) {
   config_.validate();
+  if (const auto ephemeral = EphemeralPorts()) {
+    const std::string warning = EphemeralOverlapWarning(config_, *ephemeral);
+    if (!warning.empty()) std::fprintf(stderr, "crewsim: warning: %s\n", warning.c_str());
+  }
   backend_ = CreateParticipantBackend(config_);
 }
 

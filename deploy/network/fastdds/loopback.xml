@@ -1,8 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- crewsim network profile "loopback" for Fast DDS 2.9 (the default; every test and the
      local session). UDPv4 on 127.0.0.1 only, no SHM, unicast discovery to the initial
-     peer 127.0.0.1 (participant ids 0..49 of the domain: ports 7410 + 250 d + 2 i; 50 participants per
-     host and domain, as the Cyclone profile).
+     peer 127.0.0.1 (participant ids 0..49 of the domain: ports 7404 + 104 d + 2 i; 50 participants per
+     host and domain, as the Cyclone profile). Not the standard 7410 + 250 d + 2 i: that puts
+     domains from 102 up among Linux's ephemeral ports (32768-60999), where a socket the kernel
+     hands out (Cyclone's transmit socket is one) hears another domain's discovery; with a
+     gain of 104 every domain 0..232 stays below 32768 (deploy/network/cyclonedds/loopback.xml
+     has the same mapping).
      The backend also empties the multicast locator lists (XML cannot say "empty").
      Interoperates with deploy/network/cyclonedds/loopback.xml (docs/transport.md, "Network profiles"). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -25,6 +29,15 @@
           <transport_id>crewsim_udp_loopback</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
+        <port>
+          <portBase>7400</portBase>
+          <domainIDGain>104</domainIDGain>
+          <participantIDGain>2</participantIDGain>
+          <offsetd0>0</offsetd0>
+          <offsetd1>4</offsetd1>
+          <offsetd2>1</offsetd2>
+          <offsetd3>5</offsetd3>
+        </port>
         <builtin>
           <discovery_config>
             <discoveryProtocol>SIMPLE</discoveryProtocol>

@@ -1,0 +1,100 @@
+// The ports of the network profiles: the loopback profiles of both vendors declare the
+// mapping PortMappingOf() knows, every domain of it stays below Linux's ephemeral ports,
+// and a domain whose ports do lie among them is warned about with the remedy
+// (crewsim/transport/port_mapping.h; docs/transport.md, "Ports").
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "crewsim/transport/port_mapping.h"
+#include "crewsim_test_util.h"
+
+namespace crewsim::transport {
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int Tag(const std::string& xml, const std::string& tag) {
+  std::smatch m;
+  if (!std::regex_search(xml, m, std::regex("<" + tag + ">\\s*([0-9]+)\\s*</" + tag + ">"))) return -1;
+  return std::stoi(m[1].str());
+}
+
+TEST(PortMapping, BothLoopbackProfilesDeclareTheMappingOfTheCode) {
+  const PortMapping m = PortMappingOf("loopback");
+  const std::string fast = Slurp(test::SourcePath("deploy/network/fastdds/loopback.xml"));
+  EXPECT_EQ(Tag(fast, "portBase"), m.base);
+  EXPECT_EQ(Tag(fast, "domainIDGain"), m.domain_gain);
+  EXPECT_EQ(Tag(fast, "participantIDGain"), m.participant_gain);
+  EXPECT_EQ(Tag(fast, "offsetd0"), m.d0);
+  EXPECT_EQ(Tag(fast, "offsetd1"), m.d1);
+  EXPECT_EQ(Tag(fast, "offsetd2"), m.d2);
+  EXPECT_EQ(Tag(fast, "offsetd3"), m.d3);
+  EXPECT_EQ(Tag(fast, "maxInitialPeersRange"), m.max_participants);
+  const std::string cyclone = Slurp(test::SourcePath("deploy/network/cyclonedds/loopback.xml"));
+  EXPECT_EQ(Tag(cyclone, "Base"), m.base);
+  EXPECT_EQ(Tag(cyclone, "DomainGain"), m.domain_gain);
+  EXPECT_EQ(Tag(cyclone, "ParticipantGain"), m.participant_gain);
+  EXPECT_EQ(Tag(cyclone, "MulticastMetaOffset"), m.d0);
+  EXPECT_EQ(Tag(cyclone, "UnicastMetaOffset"), m.d1);
+  EXPECT_EQ(Tag(cyclone, "MulticastDataOffset"), m.d2);
+  EXPECT_EQ(Tag(cyclone, "UnicastDataOffset"), m.d3);
+  EXPECT_EQ(Tag(cyclone, "MaxAutoParticipantIndex"), m.max_participants - 1);
+  for (const char* profile : {"lan", "discovery_server"}) {
+    const std::string xml = Slurp(test::SourcePath(std::string("deploy/network/fastdds/") + profile + ".xml"));
+    EXPECT_EQ(Tag(xml, "domainIDGain"), -1) << profile << " keeps the standard mapping (PortMapping's defaults)";
+  }
+}
+
+TEST(PortMapping, EveryLoopbackDomainLiesBelowLinuxsEphemeralPortsAndApartFromTheNext) {
+  const PortMapping m = PortMappingOf("loopback");
+  for (int d = 0; d <= 230; ++d) {
+    const PortRange r = DomainPorts(m, d);
+    ASSERT_LT(r.last, 32768) << "domain " << d;
+    ASSERT_LT(r.last, DomainPorts(m, d + 1).first) << "domains " << d << " and " << d + 1 << " overlap";
+  }
+  EXPECT_EQ(DomainPorts(m, 1).first, 7504);
+  EXPECT_EQ(DomainPorts(m, 1).last, 7504 + 5 + 98) << "unicast data of participant index 49";
+}
+
+TEST(PortMapping, TheStandardMappingOfDomain102IsWarnedAboutWithItsRemedy) {
+  ParticipantConfig c;
+  c.network_profile = "lan";
+  c.domain_id = 101;
+  const PortRange linux_default{32768, 60999};
+  EXPECT_EQ(EphemeralOverlapWarning(c, linux_default), "") << "7400 + 250 x 101 + 109 = 32759";
+  c.domain_id = 102;
+  const std::string w = EphemeralOverlapWarning(c, linux_default);
+  for (const char* part : {"domain 102", "32900-33009", "32768-60999", "from 0 to 101",
+                           "ip_local_reserved_ports=32900-33009"}) {
+    EXPECT_NE(w.find(part), std::string::npos) << part << " in: " << w;
+  }
+  c.network_profile = "loopback";
+  c.domain_id = 230;
+  EXPECT_EQ(EphemeralOverlapWarning(c, linux_default), "");
+  EXPECT_NE(EphemeralOverlapWarning(c, PortRange{30000, 40000}), "") << "a host with a lower range is told too";
+}
+
+TEST(PortMapping, ReadsTheEphemeralRangeFromProc) {
+  const std::string f = test::WriteTempFile("crewsim_port_range_" + std::to_string(::getpid()), "32768\t60999\n");
+  const auto r = EphemeralPorts(f);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->first, 32768);
+  EXPECT_EQ(r->last, 60999);
+  std::remove(f.c_str());
+  EXPECT_FALSE(EphemeralPorts(f).has_value());
+}
+
+}  // namespace
+}  // namespace crewsim::transport
