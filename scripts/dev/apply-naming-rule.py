@@ -55,6 +55,8 @@ RENAMES = {
     "mark_m": "mark",
     "worst_m": "worst",
     "from_m": "from",  # OpponentProfile segment start (YAML key from_m)
+    "v_max_mps": "v_max",  # race::BoatStateGateParams
+    "margin_m": "margin",  # race::BoatStateGateParams (the rig view's JSON key margin_m is a string)
 }
 
 # Per-file overrides where the bare name collides with a name already in scope:

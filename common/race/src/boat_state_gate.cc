@@ -9,8 +9,8 @@ namespace crewsim::race {
 
 void BoatStateGateParams::validate() const {
   constexpr const char* kObj = "BoatStateGateParams";
-  util::RequireInRange(kObj, "v_max_mps", v_max_mps, 1.0, 100.0, "m/s");
-  util::RequireInRange(kObj, "margin_m", margin_m, 0.0, 1000.0, "m");
+  util::RequireInRange(kObj, "v_max", v_max, 1.0, 100.0, "m/s");
+  util::RequireInRange(kObj, "margin", margin, 0.0, 1000.0, "m");
   util::RequireInRange(kObj, "max_lead_s", max_lead_s, 0.0, 3600.0, "s");
   util::RequireInRange(kObj, "rebind_after_s", rebind_after_s, 0.0, 3600.0, "s");
 }
@@ -47,7 +47,7 @@ BoatStateVerdict BoatStateGate::Judge(const Boat& b, std::uint64_t publication, 
   // or for the first from the start line at the start signal.
   const double t0 = b.have_last ? b.t_last : 0.0;
   const double d0 = b.have_last ? b.d_last : 0.0;
-  const double reach = d0 + p_.v_max_mps * std::max(0.0, t_race - t0) + p_.margin_m;
+  const double reach = d0 + p_.v_max * std::max(0.0, t_race - t0) + p_.margin;
   if (distance > reach) return BoatStateVerdict::kImplausibleJump;
   return BoatStateVerdict::kAccepted;
 }

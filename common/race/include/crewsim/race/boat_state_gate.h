@@ -7,7 +7,7 @@
 //    bound publication has been silent for rebind_after_s (an integrator that crashed
 //    and was restarted has a new GUID), the next valid state binds again;
 //  * refuses a state whose race distance grows faster than a boat can row: more than
-//    v_max_mps * dt + margin_m past the boat's last accepted state (dt in race time);
+//    v_max * dt + margin past the boat's last accepted state (dt in race time);
 //    the first state of a boat is measured from the start line at the start signal;
 //  * refuses a state stamped more than max_lead_s ahead of race control's own clock
 //    (a far-future time would otherwise make every real state "stale"), and one with a
@@ -26,10 +26,10 @@ struct BoatStateGateParams {
   /// Fastest plausible boat speed, m/s: above every class's best 2000 m average (men's
   /// eight 5:18.68 = 6.27 m/s, World Rowing best times) and the fastest sprint speeds
   /// of an eight (about 7 m/s); docs/operations.md "Failure behaviour".
-  double v_max_mps = 8.0;
+  double v_max = 8.0;
   /// Slack on top of v_max * dt, m: a state published a few ms apart, a restarted
   /// integrator's checkpoint (at most 0.25 s old at 6 m/s = 1.5 m).
-  double margin_m = 2.0;
+  double margin = 2.0;
   /// A state's race time may lead race control's clock by at most this, s (clock
   /// offsets between hosts, the race loop's own tick period).
   double max_lead_s = 2.0;
