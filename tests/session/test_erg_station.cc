@@ -11,11 +11,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "crewsim/config/erg_seat_config.h"
 #include "crewsim/erg/erg_analysis.h"
@@ -203,13 +205,74 @@ TEST(ErgStation, ATtyThatIsNoTerminalIsAClearError) {
   test::ExpectThrowsNaming([&] { ErgInput in(Spec("tty:" + path), &src); }, "is not a terminal");
 }
 
-TEST(ErgStation, GpioEdgesOnASimulatedChip) {
-  if (!std::filesystem::exists("/sys/kernel/config/gpio-sim")) {
-    GTEST_SKIP() << "no /sys/kernel/config/gpio-sim: this kernel has no gpio-sim module (or configfs is not "
-                    "mounted), so no GPIO line can be toggled; the gpio input is built and its option parsed "
-                    "(ErgInputSpec tests), and a missing chip is a clear error (next test)";
+// A simulated GPIO chip of the kernel's gpio-sim (Documentation/admin-guide/gpio/gpio-sim.rst):
+// one bank of one line, made through configfs and removed again; the line's level is set
+// through its sysfs `pull` attribute, as a reed switch would pull it.
+class GpioSimChip {
+ public:
+  static constexpr const char* kConfigfs = "/sys/kernel/config/gpio-sim";
+  GpioSimChip() : dir_(std::string(kConfigfs) + "/crewsim-" + std::to_string(::getpid())) {
+    std::filesystem::create_directory(dir_);
+    std::filesystem::create_directory(dir_ + "/gpio-bank0");
+    Write(dir_ + "/gpio-bank0/num_lines", "1");
+    Write(dir_ + "/live", "1");
+    chip_ = Read(dir_ + "/gpio-bank0/chip_name");
+    pull_ = "/sys/devices/platform/" + Read(dir_ + "/dev_name") + "/" + chip_ + "/sim_gpio0/pull";
   }
-  GTEST_SKIP() << "gpio-sim is present, but driving it (configfs chip set-up, pull toggles) is not written yet";
+  ~GpioSimChip() {
+    Write(dir_ + "/live", "0");
+    std::error_code ec;
+    std::filesystem::remove(dir_ + "/gpio-bank0", ec);
+    std::filesystem::remove(dir_, ec);
+  }
+  const std::string& chip() const { return chip_; }
+  void Set(bool high) const { Write(pull_, high ? "pull-up" : "pull-down"); }
+
+ private:
+  static void Write(const std::string& path, const std::string& value) {
+    std::ofstream f(path);
+    f << value;
+    f.flush();
+    EXPECT_TRUE(f.good()) << "cannot write '" << value << "' to " << path;
+  }
+  static std::string Read(const std::string& path) {
+    std::ifstream f(path);
+    std::string v;
+    f >> v;
+    EXPECT_FALSE(v.empty()) << "cannot read " << path;
+    return v;
+  }
+  std::string dir_, chip_, pull_;
+};
+
+// Rising edges at the forward model's impulse times (the first two strokes, about 4 s of
+// real time: the kernel stamps each edge when it happens), read through libgpiod.
+TEST(ErgStation, GpioEdgesOnASimulatedChip) {
+  if (!std::filesystem::exists(GpioSimChip::kConfigfs)) {
+    GTEST_SKIP() << "no " << GpioSimChip::kConfigfs << ": this kernel has no gpio-sim module (or configfs is not "
+                 << "mounted), so no GPIO line can be toggled; the gpio input is built and its option parsed "
+                 << "(ErgInputSpec tests), and a missing chip is a clear error (next test)";
+  }
+  const auto& s = Session();
+  double t_end = 0.0;
+  std::size_t edges = 0;
+  while (edges < s.dt.size() && t_end < 4.0) t_end += s.dt[edges++];
+  GpioSimChip sim;
+  sim.Set(false);
+  ErgStationSource src(erg::ErgProfile{}, erg::ErgSeatRig{});
+  ErgInput in(Spec("gpio:" + sim.chip() + ":0"), &src);
+  const auto t0 = std::chrono::steady_clock::now();
+  double t = 0.0;
+  for (std::size_t k = 0; k <= edges; ++k) {  // edge 0 at t = 0, edge k after dt[0..k-1]
+    if (k > 0) t += s.dt[k - 1];
+    std::this_thread::sleep_until(t0 + std::chrono::duration<double>(t));
+    sim.Set(true);
+    in.Pump(0);
+    sim.Set(false);
+  }
+  PumpAll(&in, src, edges + 1);
+  EXPECT_EQ(src.pipeline().impulses(), edges + 1) << "every rising edge is one impulse";
+  EXPECT_EQ(src.parse_errors(), 0u);
 }
 
 TEST(ErgStation, AMissingGpioChipIsAClearError) {
