@@ -9,14 +9,21 @@
 # against the ddsperf reference as a ratio (docs/benchmarks.md, "DDS transport").
 #   one-way latency: bench p50 / (ddsperf round-trip p50 / 2), the same for p99;
 #   rate: bench samples/s / ddsperf samples/s.
+# With a fourth argument `session`, the live-session latency (bench_session --latency, an 8+
+# at 100 Hz per vendor, domains 224..229) is measured after the ddsperf round trip instead,
+# and set against it: a station sample reaches the display through two DDS hops (station ->
+# integrator -> display), about one round trip of raw DDS; the last hop alone against RTT/2.
 # Run inside a private network namespace (/work/tools/isolated NAME bash ...) or on a quiet
-# host; domains 86..91 (ddsperf on 86, the four pairs on 88..91).
-# Usage: transport_vs_ddsperf.sh [BUILD_DIR] [SECONDS] [SIZE]
+# host; domains 86..91 (ddsperf on 86 and 87, the four pairs on 88..91).
+# Usage: transport_vs_ddsperf.sh [BUILD_DIR] [SECONDS] [SIZE] [transport|session]
 set -euo pipefail
-BUILD=${1:-build/release}; SECONDS_=${2:-6}; SIZE=${3:-200}
+BUILD=${1:-build/release}; SECONDS_=${2:-6}; SIZE=${3:-200}; MODE=${4:-transport}
 BENCH=$BUILD/tests/bench/bench_transport
 command -v ddsperf > /dev/null || { echo "ddsperf not found (Debian cyclonedds-tools)" >&2; exit 1; }
-[ -x "$BENCH" ] || { echo "$BENCH not built (-DCREWSIM_BUILD_BENCHMARKS=ON)" >&2; exit 1; }
+SESSION_BENCH=$BUILD/tests/bench/bench_session
+for b in "$BENCH" "$SESSION_BENCH"; do
+  [ -x "$b" ] || { echo "$b not built (-DCREWSIM_BUILD_BENCHMARKS=ON)" >&2; exit 1; }
+done
 export CREWSIM_SOURCE_DIR=${CREWSIM_SOURCE_DIR:-$PWD}
 export CYCLONEDDS_URI=file://$CREWSIM_SOURCE_DIR/deploy/network/cyclonedds/loopback.xml
 WORK=$(mktemp -d); trap 'rm -rf "$WORK"; kill $(jobs -p) 2>/dev/null || true' EXIT
@@ -41,6 +48,22 @@ wait
 rate=$(grep ' rate ' "$WORK/sub" | sed -n 's/.* rate \([0-9.]*\) kS\/s.*/\1/p' | awk '$1 > 0' | tail -n +2 | head -n -1 |
          median)
 echo "ddsperf: round trip p50 ${rtt50} us, p99 ${rtt99} us (median of the per-second figures); rate ${rate} kS/s"
+if [ "$MODE" = session ]; then
+  "$SESSION_BENCH" --latency --seconds 15 --rate 100 | tee "$WORK/session"
+  echo
+  echo "| vendor | every sample -> state p50, / ddsperf RTT p50 | p99, / ddsperf RTT p99 | state write -> display p50, / ddsperf RTT/2 p50 |"
+  echo "|---|---|---|---|"
+  grep '^latency ' "$WORK/session" | while read -r line; do
+    vendor=$(awk '{print $2}' <<< "$line")
+    e50=$(sed -n 's/.*every sample p50 \([0-9.]*\) p99.*/\1/p' <<< "$line")
+    e99=$(sed -n 's/.*every sample p50 [0-9.]* p99 \([0-9.]*\) max.*/\1/p' <<< "$line")
+    hop=$(grep -A1 "^latency $vendor " "$WORK/session" | sed -n 's/.*state write -> display p50 \([0-9.]*\) p99.*/\1/p')
+    awk -v v="$vendor" -v e50="$e50" -v e99="$e99" -v hop="$hop" -v r50="$rtt50" -v r99="$rtt99" \
+      'BEGIN {printf "| %s | %.3f ms, %.1f | %.3f ms, %.2f | %.3f ms, %.1f |\n", v, e50, e50 * 1000 / r50,
+              e99, e99 * 1000 / r99, hop, hop * 1000 / (r50 / 2)}'
+  done
+  exit 0
+fi
 # 3. bench_transport, every pair (latency at 1 kHz, then a keep-all burst).
 "$BENCH" --latency-samples 5000 --seconds 3 --domain 88 | tee "$WORK/bench"
 # 4. Ratios.
