@@ -6,6 +6,22 @@ file(GLOB apps_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 # The gateway's HTTP server: GNU libmicrohttpd (Debian libmicrohttpd-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd>=0.9.75)
+# The gateway's pages: plain HTML files in www/, compiled in as raw string literals.
+set(apps_www ${CMAKE_CURRENT_SOURCE_DIR}/www)
+foreach(page console rig)
+  string(SUBSTRING ${page} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${page} 1 -1 rest)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/gen/${page}_page_html.cc)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${apps_www}/${page}.html -DOUT=${out}
+      -DHEADER=${CMAKE_CURRENT_SOURCE_DIR}/src/${page}_page.h -DFUNC=${first}${rest}PageHtml
+      -P ${apps_www}/embed_page.cmake
+    DEPENDS ${apps_www}/${page}.html ${apps_www}/embed_page.cmake
+    COMMENT "Embedding www/${page}.html"
+    VERBATIM)
+  list(APPEND apps_sources ${out})
+endforeach()
 add_library(crewsim_apps STATIC ${apps_sources})
 add_library(crewsim::apps ALIAS crewsim_apps)
 target_include_directories(crewsim_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -7,7 +7,7 @@ identifiers listed in RENAMES in every *.h / *.cc / *.idl under common/, service
 tests/ (run from anywhere; it works on the repository that holds it, or on --root).
 
 Only code is touched: string literals (plain, raw, char), comments (which quote YAML keys
-and JSON columns) and the files in SKIP_FILES (JavaScript pages that read JSON keys) are
+and JSON columns) and the files in SKIP_FILES (none since the pages became common/apps/www/*.html) are
 left as they are. Idempotent: a second run changes nothing. New files that use the old
 names (branches merged later) are renamed the same way.
 
@@ -78,10 +78,10 @@ KEPT = {
     "l_W, d_W, r_W, a_W, a_WH_W, p_GB_W, perpSp_W, inertial_W": "monogram vectors: _W is the world "
                        "frame, not watts",
     "*_s durations beside *_ns (timeout_s, countdown_s, ...)": "the `_s` exception of the rule",
-    "string literals, comments, console_page.cc, rig_page.cc": "user-facing keys keep their units",
+    "string literals, comments, the pages (common/apps/www/*.html)": "user-facing keys keep their units",
 }
 
-SKIP_FILES = ("common/apps/src/console_page.cc", "common/apps/src/rig_page.cc")
+SKIP_FILES = ()  # the pages are common/apps/www/*.html, which the script does not read
 DIRS = ("common", "services", "tests")
 EXTS = (".h", ".cc", ".idl")
 

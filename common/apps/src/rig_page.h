@@ -6,6 +6,8 @@
 // boat), distance to go, split, rate, elapsed time, place and margin, the stroke seat's
 // catch as a beat with this rower's offset from it, and the last stroke's force curve
 // against the crew's mean.
+// The page is common/apps/www/rig.html; the build compiles it in as a raw string literal
+// (common/apps/www/embed_page.cmake), so the function returns that file's text.
 #pragma once
 
 namespace crewsim::apps {
