@@ -34,23 +34,25 @@ int Tag(const std::string& xml, const std::string& tag) {
 TEST(PortMapping, BothLoopbackProfilesDeclareTheMappingOfTheCode) {
   const PortMapping m = PortMappingOf("loopback");
   const std::string fast = Slurp(test::SourcePath("deploy/network/fastdds/loopback.xml"));
-  EXPECT_EQ(Tag(fast, "portBase"), m.base);
-  EXPECT_EQ(Tag(fast, "domainIDGain"), m.domain_gain);
-  EXPECT_EQ(Tag(fast, "participantIDGain"), m.participant_gain);
-  EXPECT_EQ(Tag(fast, "offsetd0"), m.d0);
-  EXPECT_EQ(Tag(fast, "offsetd1"), m.d1);
-  EXPECT_EQ(Tag(fast, "offsetd2"), m.d2);
-  EXPECT_EQ(Tag(fast, "offsetd3"), m.d3);
-  EXPECT_EQ(Tag(fast, "maxInitialPeersRange"), m.max_participants);
   const std::string cyclone = Slurp(test::SourcePath("deploy/network/cyclonedds/loopback.xml"));
-  EXPECT_EQ(Tag(cyclone, "Base"), m.base);
-  EXPECT_EQ(Tag(cyclone, "DomainGain"), m.domain_gain);
-  EXPECT_EQ(Tag(cyclone, "ParticipantGain"), m.participant_gain);
-  EXPECT_EQ(Tag(cyclone, "MulticastMetaOffset"), m.d0);
-  EXPECT_EQ(Tag(cyclone, "UnicastMetaOffset"), m.d1);
-  EXPECT_EQ(Tag(cyclone, "MulticastDataOffset"), m.d2);
-  EXPECT_EQ(Tag(cyclone, "UnicastDataOffset"), m.d3);
-  EXPECT_EQ(Tag(cyclone, "MaxAutoParticipantIndex"), m.max_participants - 1);
+  struct Field {
+    const char* fast_tag;
+    const char* cyclone_tag;
+    int value;
+  };
+  const Field fields[] = {{"portBase", "Base", m.base},
+                          {"domainIDGain", "DomainGain", m.domain_gain},
+                          {"participantIDGain", "ParticipantGain", m.participant_gain},
+                          {"offsetd0", "MulticastMetaOffset", m.d0},
+                          {"offsetd1", "UnicastMetaOffset", m.d1},
+                          {"offsetd2", "MulticastDataOffset", m.d2},
+                          {"offsetd3", "UnicastDataOffset", m.d3},
+                          {"maxInitialPeersRange", "MaxAutoParticipantIndex", m.max_participants}};
+  for (const Field& f : fields) {
+    EXPECT_EQ(Tag(fast, f.fast_tag), f.value) << "Fast DDS <" << f.fast_tag << ">";
+    const int cyclone_value = std::string(f.cyclone_tag) == "MaxAutoParticipantIndex" ? f.value - 1 : f.value;
+    EXPECT_EQ(Tag(cyclone, f.cyclone_tag), cyclone_value) << "Cyclone DDS <" << f.cyclone_tag << ">";
+  }
   for (const char* profile : {"lan", "discovery_server"}) {
     const std::string xml = Slurp(test::SourcePath(std::string("deploy/network/fastdds/") + profile + ".xml"));
     EXPECT_EQ(Tag(xml, "domainIDGain"), -1) << profile << " keeps the standard mapping (PortMapping's defaults)";
