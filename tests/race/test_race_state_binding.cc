@@ -42,7 +42,7 @@ struct Watcher {
 
 // Runs `rt` (publishing as `publication`) and an intruder (every 10 ms, if `intruder`)
 // from `from_ns` for `seconds` of wall time, 1 ms steps, all heard by `w`.
-std::int64_t Run(RaceRuntime& rt, std::int64_t* now, std::vector<std::int64_t>* out, Watcher& w,
+std::int64_t RunFor(RaceRuntime& rt, std::int64_t* now, std::vector<std::int64_t>* out, Watcher& w,
                  std::uint64_t publication, bool intruder, double seconds) {
   const std::int64_t end = *now + static_cast<std::int64_t>(seconds * 1e9);
   std::int64_t wake = *now;
@@ -75,7 +75,7 @@ TEST(RaceStateBinding, IntruderRefusedWhileTheServiceIsHeardRestartedServiceRebi
   RaceRuntime rt({Sprint()}, kHz, 1.0, Ports(&out));
   rt.Begin(now);
   const std::int64_t t_start = rt.t_start_ns("sprint");
-  Run(rt, &now, &out, w, kService, true, 5.0);
+  RunFor(rt, &now, &out, w, kService, true, 5.0);
   EXPECT_EQ(w.binding.bound(), kService);
   EXPECT_EQ(w.t_start_ns, t_start) << "the intruder's start signal was believed";
   EXPECT_GE(w.binding.accepted(), 49u);  // 10 Hz for 5 s
@@ -88,13 +88,13 @@ TEST(RaceStateBinding, IntruderRefusedWhileTheServiceIsHeardRestartedServiceRebi
   RaceRuntime again({Sprint()}, kHz, 1.0, Ports(&out));
   again.Resume(c, now);
   const std::uint64_t accepted_before = w.binding.accepted();
-  Run(again, &now, &out, w, kRestarted, false, 0.15);  // at most 1.2 s of silence: not yet
+  RunFor(again, &now, &out, w, kRestarted, false, 0.15);  // at most 1.2 s of silence: not yet
   EXPECT_EQ(w.binding.bound(), kService);
   EXPECT_EQ(w.binding.accepted(), accepted_before);
   // (An intruder publishing in this gap would bind first: the window DDS Security closes.)
-  Run(again, &now, &out, w, kRestarted, false, 0.5);
+  RunFor(again, &now, &out, w, kRestarted, false, 0.5);
   const std::uint64_t refused_before = w.binding.refused();
-  Run(again, &now, &out, w, kRestarted, true, 2.0);
+  RunFor(again, &now, &out, w, kRestarted, true, 2.0);
   EXPECT_GE(w.binding.refused() - refused_before, 199u);
   EXPECT_EQ(w.binding.bound(), kRestarted) << "a restarted race service must be believed once the old one is silent";
   EXPECT_EQ(w.binding.rebinds(), 1u);
@@ -108,7 +108,7 @@ TEST(RaceStateBinding, IntruderHeardFirstHoldsTheBindingWhileItPublishes) {
   w.Hear(kIntruder, kForgedStartNs, now);
   RaceRuntime rt({Sprint()}, 10.0, 1.0, Ports(&out));
   rt.Begin(now);
-  Run(rt, &now, &out, w, kService, true, 2.0);
+  RunFor(rt, &now, &out, w, kService, true, 2.0);
   EXPECT_EQ(w.binding.bound(), kIntruder);
   EXPECT_EQ(w.t_start_ns, kForgedStartNs);
   EXPECT_GE(w.binding.refused(), 19u);  // every state of the service

@@ -9,7 +9,9 @@
 #include <cstring>
 #include <thread>
 
+#include "crewsim/convert/race.h"
 #include "crewsim/security/pki_directory.h"
+#include "crewsim/security/session_identities.h"
 #include "crewsim/util/check.h"
 
 namespace crewsim::apps {
@@ -37,10 +39,44 @@ std::string SecurityDir(const race::SessionFile& s, const AppOptions& o) {
   return o.pki_dir.empty() ? s.security_pki : o.pki_dir;
 }
 
-transport::Qos RowerSampleQos(const race::SessionFile& s, const AppOptions& o, const std::string& crew) {
-  transport::Qos q = transport::Participant::TopicQos("rower_sample");
+transport::Qos CrewTopicQos(const race::SessionFile& s, const AppOptions& o, const std::string& topic,
+                            const std::string& crew) {
+  const auto& crew_topics = security::CrewTopics();
+  CREWSIM_THROW_UNLESS(std::find(crew_topics.begin(), crew_topics.end(), topic) != crew_topics.end(),
+                       "CrewTopicQos: '", topic, "' is not a crew's topic");
+  transport::Qos q = transport::Participant::TopicQos(topic);
   if (!SecurityDir(s, o).empty()) q.partition = security::CrewPartition(crew);
   return q;
+}
+
+transport::Qos RowerSampleQos(const race::SessionFile& s, const AppOptions& o, const std::string& crew) {
+  return CrewTopicQos(s, o, "rower_sample", crew);
+}
+
+transport::Qos OpponentsBoatStateQos(const race::SessionFile& s, const AppOptions& o) {
+  transport::Qos q = transport::Participant::TopicQos("boat_state");
+  if (!SecurityDir(s, o).empty()) q.partition = security::kOpponentsPartition;
+  return q;
+}
+
+bool ReadPartition::Allows(std::uint32_t boat) const {
+  return boats.empty() || std::find(boats.begin(), boats.end(), boat) != boats.end();
+}
+
+std::vector<ReadPartition> ReadPartitions(const race::SessionFile& s, const AppOptions& o, const std::string& topic) {
+  const auto& crew_topics = security::CrewTopics();
+  if (SecurityDir(s, o).empty() || std::find(crew_topics.begin(), crew_topics.end(), topic) == crew_topics.end()) {
+    return {ReadPartition{}};
+  }
+  std::vector<ReadPartition> out;
+  for (const auto& c : s.crews) out.push_back({security::CrewPartition(c.id), {convert::BoatNumber(s, c.id)}});
+  if (topic == "boat_state") {
+    ReadPartition opp{security::kOpponentsPartition, {}};
+    for (const auto& op : s.opponents) opp.boats.push_back(convert::BoatNumber(s, op.id));
+    if (opp.boats.empty()) opp.boats.push_back(0);  // none in the session: no boat belongs there
+    out.push_back(std::move(opp));
+  }
+  return out;
 }
 
 transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, const AppOptions& o,
@@ -56,13 +92,16 @@ transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, c
   return c;
 }
 
-RaceWatch::RaceWatch(transport::Participant& p) {
-  reader_ = p.create_reader<msg::RaceState>([this](const msg::RaceState& m) {
-    std::lock_guard<std::mutex> lock(mu_);
-    auto& r = races_[m.race_id];
-    if (m.t_start_ns != 0) r.first = m.t_start_ns;
-    r.second = m.phase;
-  });
+RaceWatch::RaceWatch(transport::Participant& p, double race_state_hz, double speed)
+    : binding_(race::RaceStateBindingParams{race::RaceStateRebindAfterS(race_state_hz, speed)}) {
+  reader_ = p.create_reader_with_origin<msg::RaceState>(
+      [this](const msg::RaceState& m, const transport::SampleOrigin& origin) {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (!binding_.Accept(origin.publication.key(), transport::NowNs())) return;
+        auto& r = races_[m.race_id];
+        if (m.t_start_ns != 0) r.first = m.t_start_ns;
+        r.second = m.phase;
+      });
 }
 
 std::int64_t RaceWatch::t_start_ns(std::uint32_t race) const {
@@ -75,6 +114,16 @@ std::uint8_t RaceWatch::phase(std::uint32_t race) const {
   std::lock_guard<std::mutex> lock(mu_);
   auto it = races_.find(race);
   return it == races_.end() ? msg::kRaceIdle : it->second.second;
+}
+
+std::uint64_t RaceWatch::refused() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return binding_.refused();
+}
+
+void PrintRaceStateRefusals(const std::string& role, const RaceWatch& watch) {
+  std::printf("counters: race_watch %s refused_race_state=%llu\n", role.c_str(), static_cast<unsigned long long>(watch.refused()));
+  std::fflush(stdout);
 }
 
 void SleepUntilNs(std::int64_t t_ns, const App* app) {

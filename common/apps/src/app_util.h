@@ -1,32 +1,75 @@
 // Internals shared by the apps: the race watch (t_start_ns and phase of every
-// race, from the durable RaceState), sleeping to a wall time, logging.
+// race, from the durable RaceState of the bound publication), a reader per partition,
+// sleeping to a wall time, logging.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "crewsim/apps/apps.h"
 #include "crewsim/msg/race_state.h"
+#include "crewsim/race/race_state_binding.h"
 #include "crewsim/transport/participant.h"
 
 namespace crewsim::apps {
 
+/// Readers of one topic, one per partition (ReadPartitions).
+template <class T>
+using ReaderSet = std::vector<std::unique_ptr<transport::Reader<T>>>;
+
+/// A reader of `topic` in each of ReadPartitions(s, o, topic): `cb(sample, origin)` gets
+/// the samples whose boat_id their partition allows; the others (a crew's integrator
+/// publishing another boat's state in its own partition) are refused and counted in
+/// `*refused`. The callbacks of different readers may run on different DDS threads.
+template <class T, class Cb>
+ReaderSet<T> ReadEveryPartition(transport::Participant& p, const race::SessionFile& s, const AppOptions& o,
+                                const std::string& topic, std::atomic<std::uint64_t>* refused, Cb cb) {
+  ReaderSet<T> out;
+  for (ReadPartition part : ReadPartitions(s, o, topic)) {
+    transport::Qos q = transport::Participant::TopicQos(topic);
+    q.partition = part.partition;
+    out.push_back(p.create_reader_with_origin<T>(
+        topic, q, [part = std::move(part), refused, cb](const T& m, const transport::SampleOrigin& origin) {
+          if (part.Allows(m.boat_id)) {
+            cb(m, origin);
+          } else {
+            refused->fetch_add(1, std::memory_order_relaxed);
+          }
+        }));
+  }
+  return out;
+}
+
+// t_start_ns and phase of every race from the race_state of one publication: the first
+// heard, rebound after race::RaceStateRebindAfterS of its silence (race_state_binding.h);
+// the samples of any other publication are refused and counted.
 class RaceWatch {
  public:
-  explicit RaceWatch(transport::Participant& p);
+  /// `race_state_hz` and `speed`: the session's rate and time factor (the rebinding).
+  RaceWatch(transport::Participant& p, double race_state_hz, double speed);
+  RaceWatch(transport::Participant& p, const race::SessionFile& s, const AppOptions& o)
+      : RaceWatch(p, s.rates.race_state_hz, o.speed) {}
   /// t_start_ns of race `race` (DDS number), 0 while not announced.
   std::int64_t t_start_ns(std::uint32_t race) const;
   /// Latest phase (msg::kRace*), kRaceIdle if unheard.
   std::uint8_t phase(std::uint32_t race) const;
+  /// race_state samples of another publication than the bound one, refused.
+  std::uint64_t refused() const;
 
  private:
   mutable std::mutex mu_;
+  race::RaceStateBinding binding_;
   std::map<std::uint32_t, std::pair<std::int64_t, std::uint8_t>> races_;
   std::unique_ptr<transport::Reader<msg::RaceState>> reader_;
 };
+
+/// "counters: race_watch <role> refused_race_state=<n>": the race_state samples `watch` refused.
+void PrintRaceStateRefusals(const std::string& role, const RaceWatch& watch);
 
 /// Sleeps until wall time `t_ns` (ns since the epoch, CLOCK_REALTIME), in
 /// slices of at most 50 ms so a stop of `app` (if given) ends it early.

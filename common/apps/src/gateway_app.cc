@@ -2,10 +2,12 @@
 // topics, served by HttpServer (libmicrohttpd) as a page, /state.json and event streams.
 #include <arpa/inet.h>
 
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <iterator>
 #include <map>
+#include <mutex>
 #include <fstream>
 #include <string>
 
@@ -153,7 +155,13 @@ std::uint64_t Push(HttpServer& server, const ConsoleState& state, const StrokeCu
   return events;
 }
 
-void PrintCounters(const HttpServer& server, std::uint64_t events, const DisplayGateCounts& refused) {
+std::uint64_t RaceRefused(std::mutex& mu, const race::RaceStateBinding& b) {
+  std::lock_guard<std::mutex> lock(mu);
+  return b.refused();
+}
+
+void PrintCounters(const HttpServer& server, std::uint64_t events, const DisplayGateCounts& refused,
+                   std::uint64_t wrong_partition, std::uint64_t race_state_refused) {
   std::printf("counters: gateway requests=%llu events=%llu unauthorized=%llu",
               static_cast<unsigned long long>(server.requests()), static_cast<unsigned long long>(events),
               static_cast<unsigned long long>(server.unauthorized()));
@@ -161,7 +169,9 @@ void PrintCounters(const HttpServer& server, std::uint64_t events, const Display
                  race::BoatStateVerdict::kTimeAhead, race::BoatStateVerdict::kImplausibleJump}) {
     std::printf(" refused_%s=%llu", race::BoatStateVerdictName(v), static_cast<unsigned long long>(refused.gate[v]));
   }
-  std::printf(" refused_no_start_signal=%llu\n", static_cast<unsigned long long>(refused.no_start_signal));
+  std::printf(" refused_no_start_signal=%llu refused_wrong_partition=%llu refused_race_state=%llu\n",
+              static_cast<unsigned long long>(refused.no_start_signal), static_cast<unsigned long long>(wrong_partition),
+              static_cast<unsigned long long>(race_state_refused));
   std::fflush(stdout);
 }
 
@@ -183,18 +193,33 @@ int GatewayApp::Run() {
   for (const auto& c : s.crews) stroke_seat[static_cast<std::uint32_t>(c.number)] = static_cast<int>(c.seats.size());
   transport::Participant p(MakeParticipantConfig(s, o_, "gateway"));
   // With the publication of each state: a display shows a boat's bound integrator or
-  // opponents' writer only, as race control does (display_gate.h).
-  auto boats = p.create_reader_with_origin<msg::BoatState>([&](const msg::BoatState& b, const transport::SampleOrigin& o) {
-    if (state.OnBoat(b, o.publication.key(), transport::NowNs())) curves.OnBoat(b);
+  // opponents' writer only, as race control does (display_gate.h). Secured: a reader per
+  // crew partition (and the opponents'), each refusing a boat not of its partition.
+  std::atomic<std::uint64_t> wrong_partition{0};
+  const auto boats = ReadEveryPartition<msg::BoatState>(
+      p, s, o_, "boat_state", &wrong_partition, [&](const msg::BoatState& b, const transport::SampleOrigin& o) {
+        if (state.OnBoat(b, o.publication.key(), transport::NowNs())) curves.OnBoat(b);
+      });
+  // race_state of the first publication heard (race_state_binding.h), as the stations do.
+  std::mutex race_mu;
+  race::RaceStateBinding race_binding({race::RaceStateRebindAfterS(s.rates.race_state_hz, o_.speed)});
+  auto races = p.create_reader_with_origin<msg::RaceState>([&](const msg::RaceState& r,
+                                                              const transport::SampleOrigin& o) {
+    std::lock_guard<std::mutex> lock(race_mu);
+    if (race_binding.Accept(o.publication.key(), transport::NowNs())) state.OnRace(r);
   });
-  auto races = p.create_reader<msg::RaceState>([&](const msg::RaceState& r) { state.OnRace(r); });
-  auto strokes = p.create_reader<msg::StrokeMetrics>([&](const msg::StrokeMetrics& m) {
-    state.OnStroke(m);
-    const auto it = stroke_seat.find(m.boat_id);
-    curves.OnStroke(m, it != stroke_seat.end() ? it->second : 0);
-  });
-  auto samples = p.create_reader<msg::RowerSample>([&](const msg::RowerSample& m) { curves.OnSample(m); });
-  auto loads = p.create_reader<msg::SeatLoads>([&](const msg::SeatLoads& m) { curves.OnLoads(m); });
+  const auto strokes = ReadEveryPartition<msg::StrokeMetrics>(
+      p, s, o_, "stroke_metrics", &wrong_partition, [&](const msg::StrokeMetrics& m, const transport::SampleOrigin&) {
+        state.OnStroke(m);
+        const auto it = stroke_seat.find(m.boat_id);
+        curves.OnStroke(m, it != stroke_seat.end() ? it->second : 0);
+      });
+  const auto samples = ReadEveryPartition<msg::RowerSample>(
+      p, s, o_, "rower_sample", &wrong_partition,
+      [&](const msg::RowerSample& m, const transport::SampleOrigin&) { curves.OnSample(m); });
+  const auto loads = ReadEveryPartition<msg::SeatLoads>(
+      p, s, o_, "seat_loads", &wrong_partition,
+      [&](const msg::SeatLoads& m, const transport::SampleOrigin&) { curves.OnLoads(m); });
   auto statuses = p.create_reader<msg::Status>([&](const msg::Status& st) { state.OnStatus(st); });
   const double lease_s = transport::Participant::TopicQos("status").lease_duration;
   const HttpLimits limits = LimitsOf(g_);
@@ -222,7 +247,7 @@ int GatewayApp::Run() {
     events += Push(server, state, curves, lease_s, curves_due);
   }
   beacon.SetState(msg::kProcStopping);
-  PrintCounters(server, events, state.refused());
+  PrintCounters(server, events, state.refused(), wrong_partition.load(), RaceRefused(race_mu, race_binding));
   return 0;
 }
 

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <map>
 #include <atomic>
 #include <cstdio>
 #include <memory>
@@ -79,28 +80,55 @@ session::IntegratorRuntimeOptions RuntimeOptions(const race::SessionFile& s, con
   return r;
 }
 
-// The DDS side of the runtime's ports.
-struct Writers {
+// The writers of one crew (or, unsecured, of every crew: one set in the default partition).
+struct CrewWriters {
   std::unique_ptr<transport::Writer<msg::BoatState>> state, feedback;
   std::unique_ptr<transport::Writer<msg::SeatLoads>> loads;
   std::unique_ptr<transport::Writer<msg::StrokeMetrics>> stroke;
 
-  explicit Writers(transport::Participant& p)
-      : state(p.create_writer<msg::BoatState>()),
-        feedback(p.create_writer<msg::BoatState>("boat_feedback")),  // for synthetic stations
-        loads(p.create_writer<msg::SeatLoads>()),
-        stroke(p.create_writer<msg::StrokeMetrics>()) {}
+  CrewWriters(transport::Participant& p, const race::SessionFile& s, const AppOptions& o, const std::string& crew)
+      : state(p.create_writer<msg::BoatState>("boat_state", CrewTopicQos(s, o, "boat_state", crew))),
+        feedback(p.create_writer<msg::BoatState>("boat_feedback", CrewTopicQos(s, o, "boat_feedback", crew))),
+        loads(p.create_writer<msg::SeatLoads>("seat_loads", CrewTopicQos(s, o, "seat_loads", crew))),
+        stroke(p.create_writer<msg::StrokeMetrics>("stroke_metrics", CrewTopicQos(s, o, "stroke_metrics", crew))) {}
+};
+
+// The DDS side of the runtime's ports. Secured: a set of writers per crew, in the crew's
+// partition (the permissions let integrator-X publish there only); unsecured: one set.
+struct Writers {
+  std::vector<std::unique_ptr<CrewWriters>> sets;
+  std::map<std::uint32_t, CrewWriters*> by_boat;  // DDS boat number -> its crew's writers
+
+  Writers(transport::Participant& p, const race::SessionFile& s, const AppOptions& o,
+          const std::vector<std::string>& ids) {
+    const bool secured = !SecurityDir(s, o).empty();
+    for (const std::string& id : ids) {
+      if (secured || sets.empty()) sets.push_back(std::make_unique<CrewWriters>(p, s, o, id));
+      by_boat[convert::BoatNumber(s, id)] = sets.back().get();
+    }
+  }
+  CrewWriters& of(std::uint32_t boat) const {
+    const auto it = by_boat.find(boat);
+    CREWSIM_THROW_UNLESS(it != by_boat.end(), "integrator: boat ", boat, " is not one of its crews");
+    return *it->second;
+  }
 
   session::IntegratorPorts Ports(const std::string& role) {
     session::IntegratorPorts ports;
-    ports.boat_state = [this](std::uint32_t boat, const session::BoatStateOut& b) { state->write(convert::ToMsg(b, boat)); };
-    ports.feedback = [this](std::uint32_t boat, const session::BoatStateOut& b) { feedback->write(convert::ToMsg(b, boat)); };
-    ports.seat_loads = [this](std::uint32_t boat, const session::SeatLoadsOut& x) { loads->write(convert::ToMsg(x, boat)); };
+    ports.boat_state = [this](std::uint32_t boat, const session::BoatStateOut& b) {
+      of(boat).state->write(convert::ToMsg(b, boat));
+    };
+    ports.feedback = [this](std::uint32_t boat, const session::BoatStateOut& b) {  // for synthetic stations
+      of(boat).feedback->write(convert::ToMsg(b, boat));
+    };
+    ports.seat_loads = [this](std::uint32_t boat, const session::SeatLoadsOut& x) {
+      of(boat).loads->write(convert::ToMsg(x, boat));
+    };
     ports.stroke_metrics = [this](std::uint32_t boat, const session::StrokeMetricsOut& m) {
-      stroke->write(convert::ToMsg(m, boat));
+      of(boat).stroke->write(convert::ToMsg(m, boat));
     };
     ports.held_state = [this](std::uint32_t boat, double t, int n_seats) {
-      state->write(convert::HeldBoatState(t, boat, n_seats));
+      of(boat).state->write(convert::HeldBoatState(t, boat, n_seats));
     };
     ports.log = [role](const std::string& line) { LogLine(role, line); };
     ports.core_log = [](const std::string& line) { LogLine("integrator", line); };
@@ -171,7 +199,7 @@ int IntegratorApp::Run() {
   const std::string role = ids.size() == 1 ? "integrator " + ids[0] : "integrator (" + std::to_string(ids.size()) + " crews)";
 
   transport::Participant p(MakeParticipantConfig(s, o_, name, security::IntegratorIdentity(ids)));
-  Writers writers(p);
+  Writers writers(p, s, o_, ids);
   session::IntegratorPorts ports = writers.Ports(role);
   // Checkpoints (--checkpoint-dir): each crew's hull 4 times a second, so an integrator
   // started again after a crash takes its boats up where they were (integrator_checkpoint.h).
@@ -184,7 +212,7 @@ int IntegratorApp::Run() {
                              o_.jitter_delay_s >= 0.0 ? "--jitter-delay" : "session network.jitter_buffer_s", ")"));
   session::IntegratorRuntime rt(Lanes(s, ids), rt_options, ports);
 
-  RaceWatch watch(p);
+  RaceWatch watch(p, s, o_);
   // A seat is claimed by the DDS publication that sends it samples (the writer's GUID
   // from the sample info), not by header.writer_id, which any participant can copy.
   const auto on_sample = [&rt](const msg::RowerSample& m, const transport::SampleOrigin& origin) {
@@ -217,6 +245,7 @@ int IntegratorApp::Run() {
   std::printf("counters: integrator rower_sample received=%llu lost=%llu reordered=%llu duplicates=%llu\n",
               static_cast<unsigned long long>(rs.samples), static_cast<unsigned long long>(rs.lost),
               static_cast<unsigned long long>(rs.reordered), static_cast<unsigned long long>(rs.duplicates));
+  PrintRaceStateRefusals(name, watch);
   samples_r.clear();  // no callback may touch the runtime from here on
   rt.Finish();        // the counters lines; a clean stop leaves no checkpoint (a crash leaves them for the restart)
   std::fflush(stdout);

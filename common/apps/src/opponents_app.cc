@@ -31,8 +31,8 @@ int OpponentsApp::Run() {
   for (const auto& id : rt.race_ids()) races[id] = convert::RaceNumber(s, id);
 
   transport::Participant p(MakeParticipantConfig(s, o_, "opponents"));
-  writer = p.create_writer<msg::BoatState>();
-  RaceWatch watch(p);
+  writer = p.create_writer<msg::BoatState>("boat_state", OpponentsBoatStateQos(s, o_));
+  RaceWatch watch(p, s, o_);
   // A boat publishes (held at the line, then racing) once its race's start time is announced.
   std::atomic<std::size_t> announced{0};
   std::atomic<std::uint64_t> states{0};
@@ -52,7 +52,7 @@ int OpponentsApp::Run() {
   std::printf("counters: opponents");
   for (const auto& [id, n] : rt.published()) std::printf(" %s=%llu", id.c_str(), static_cast<unsigned long long>(n));
   std::printf("\n");
-  std::fflush(stdout);
+  PrintRaceStateRefusals("opponents", watch);
   return 0;
 }
 

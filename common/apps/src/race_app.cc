@@ -63,8 +63,9 @@ struct PhaseGauge {
 };
 
 void PrintCounters(const race::SessionFile& s, const race::RaceRuntime& rt,
-                   const std::map<std::uint32_t, std::uint64_t>& reports) {
-  std::printf("counters: race unknown_reports=%llu", static_cast<unsigned long long>(rt.unknown_reports()));
+                   const std::map<std::uint32_t, std::uint64_t>& reports, std::uint64_t wrong_partition) {
+  std::printf("counters: race unknown_reports=%llu refused_wrong_partition=%llu",
+              static_cast<unsigned long long>(rt.unknown_reports()), static_cast<unsigned long long>(wrong_partition));
   const race::BoatStateCounts& gate = rt.gate().counts();
   for (auto v : {race::BoatStateVerdict::kNonFinite, race::BoatStateVerdict::kForeignPublication,
                  race::BoatStateVerdict::kTimeAhead, race::BoatStateVerdict::kImplausibleJump}) {
@@ -144,7 +145,11 @@ int RaceApp::Run() {
   BoatStateInbox inbox;
   // With the publication of each state: a boat is bound to its integrator's or the
   // opponents' writer, not to whoever publishes its number (race_runtime.h).
-  auto reader = p.create_reader_with_origin<msg::BoatState>(
+  // Secured: a reader per crew partition and the opponents' (a crew's partition carries
+  // its boat only: another boat's state there is refused and counted).
+  std::atomic<std::uint64_t> wrong_partition{0};
+  auto readers = ReadEveryPartition<msg::BoatState>(
+      p, s, o_, "boat_state", &wrong_partition,
       [&inbox](const msg::BoatState& b, const transport::SampleOrigin& o) { inbox.Push(b, o); });
   race::RaceRuntimePorts ports;
   ports.publish = [&](const race::RaceStateOut& st, std::int64_t t_start_ns) {
@@ -186,7 +191,7 @@ int RaceApp::Run() {
   rt.PublishAll(end);
   for (const auto& st : rt.States(end)) std::fputs(race::FormatResults(st).c_str(), stdout);
   std::fflush(stdout);
-  PrintCounters(s, rt, reports);
+  PrintCounters(s, rt, reports, wrong_partition.load());
   // Let the final (durable) state reach every reader: publish it again after
   // a pause (keep_last 1: a best-effort reader that missed the first gets the
   // second), then wait until every reliable reader has acknowledged it.

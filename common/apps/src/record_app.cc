@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app_util.h"
+#include "crewsim/security/session_identities.h"
 #include "crewsim/transport/recorder.h"
 #include "crewsim/util/check.h"
 #include "status_beacon.h"
@@ -41,8 +42,10 @@ int RecordApp::Run() {
   transport::RecorderOptions ro;
   ro.dir = dir_;
   ro.topics = topics_;
-  if (!SecurityDir(s, o_).empty()) {  // secured: every crew's rower samples in its partition
-    for (const auto& c : s.crews) ro.partitions["rower_sample"].push_back(RowerSampleQos(s, o_, c.id).partition);
+  if (!SecurityDir(s, o_).empty()) {  // secured: every crew's topics in its partition, the opponents' boat_state
+    for (const auto& topic : security::CrewTopics()) {
+      for (const auto& part : ReadPartitions(s, o_, topic)) ro.partitions[topic].push_back(part.partition);
+    }
   }
   // The session's boats by DDS number, so a recording's boat_id columns can be read
   // (and a ghost opponent can name the boat it replays).

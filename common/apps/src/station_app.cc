@@ -315,15 +315,14 @@ int StationApp::Run() {
   // do not need it, and every reader of the feedback costs the integrator one copy.
   std::unique_ptr<transport::Reader<msg::BoatState>> speed_reader;
   if (crew->seats[static_cast<std::size_t>(seat_ - 1)].input == race::SeatInput::kSynthetic) {
-    speed_reader = p.create_reader<msg::BoatState>(
-        [&boat_speed, boat](const msg::BoatState& b) {
+    speed_reader = p.create_reader<msg::BoatState>(  // secured: in the crew's partition (its integrator's)
+        "boat_feedback", CrewTopicQos(s, o_, "boat_feedback", crew_), [&boat_speed, boat](const msg::BoatState& b) {
           if (b.boat_id == boat) boat_speed.store(b.speed);
-        },
-        "boat_feedback");
+        });
   }
   LeaderBeatMailbox leader_beats;  // before its reader: outlives the callbacks
   const RhythmWires rhythm_io = WireRhythm(p, rhythm, boat, n_seats, leader_beats);
-  RaceWatch watch(p);
+  RaceWatch watch(p, s, o_);
   std::unique_ptr<WriteLog> write_log = write_log_.empty() ? nullptr : std::make_unique<WriteLog>(write_log_);
   DdsSamplePort dds(writer.get(), boat, write_log.get());
   const std::string where = "crew " + crew_ + " seat " + std::to_string(seat_);
@@ -353,6 +352,7 @@ int StationApp::Run() {
   if (rhythm.detect) rt.DetectBeats(seat_);
 
   RunStation(rt, watch, race, boat_speed, leader_beats, src, beacon, *this);
+  PrintRaceStateRefusals(participant_name, watch);
   if (!rt.started()) return 0;  // stopped before the start
   PrintCounters(crew_, seat_, rt.counters(), faulty ? faulty->withheld() : 0,
                 src.BeforeStart());

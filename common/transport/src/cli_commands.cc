@@ -147,7 +147,8 @@ int RunTopicsCommand(int argc, char** argv) {
         p.wire_reader(*r, ObserverQos());
       } catch (const Error& e) {
         if (!o.config.security.enabled()) throw;
-        // Secured: the identity may not read it here (rower samples: --partition crew.<id>).
+        // Secured: the identity may not read it here (a crew's topics: --partition crew.<id>;
+        // the opponents' boat_state: --partition opponents).
         std::fprintf(stderr, "crewsim topics: %s: not permitted for this identity in this partition\n", name.c_str());
         continue;
       }

@@ -71,9 +71,28 @@ transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, c
 /// The PKI directory of the session: --pki, else the file's security.pki ("" = unsecured).
 std::string SecurityDir(const race::SessionFile& s, const AppOptions& o);
 
-/// The QoS of the rower samples of crew `crew`: in a secured session in partition
-/// security::CrewPartition(crew) (the permissions bind each station to it), else the default.
+/// The QoS of `topic` published for crew `crew` (security::CrewTopics(): rower_sample and
+/// the integrator's boat_state, boat_feedback, seat_loads, stroke_metrics): in a secured
+/// session in partition security::CrewPartition(crew) (the permissions bind each station
+/// and integrator to its crews' partitions), else the default partition.
+transport::Qos CrewTopicQos(const race::SessionFile& s, const AppOptions& o, const std::string& topic,
+                            const std::string& crew);
+/// CrewTopicQos(s, o, "rower_sample", crew).
 transport::Qos RowerSampleQos(const race::SessionFile& s, const AppOptions& o, const std::string& crew);
+/// The QoS of the opponents' boat_state: partition security::kOpponentsPartition when secured.
+transport::Qos OpponentsBoatStateQos(const race::SessionFile& s, const AppOptions& o);
+
+/// One partition a reader of a topic reads, with the DDS boat numbers a sample in it may
+/// carry (empty: any).
+struct ReadPartition {
+  std::string partition;
+  std::vector<std::uint32_t> boats;
+  bool Allows(std::uint32_t boat) const;
+};
+/// Where `topic` is read in session `s`: secured, a crew topic in every crew's partition
+/// (each with its crew's boat) and boat_state in the opponents' too (their boats); any
+/// other topic, and every topic unsecured, in the default partition only (any boat).
+std::vector<ReadPartition> ReadPartitions(const race::SessionFile& s, const AppOptions& o, const std::string& topic);
 
 /// Fault injection for the end-to-end tests (a station's network going silent, a
 /// station sending garbage, a station crashing): session/station_faults.h. The

@@ -1,13 +1,19 @@
 // Who is who in a secured session: one identity per process of the session file, and
 // what each may publish and subscribe to (docs/operations.md, "Secured sessions").
 //
-//   station-<crew>-<seat>  publishes rower_sample in partition crew.<crew> only, and status;
-//                          reads boat_feedback, race_state
+// A crew's topics (rower_sample and the integrator's boat_state, boat_feedback, seat_loads,
+// stroke_metrics) live in the crew's partition crew.<crew> only, the opponents' boat_state
+// in partition "opponents"; every other topic in the default partition.
+//
+//   station-<crew>-<seat>  publishes rower_sample in crew.<crew> only, status, crew_rhythm;
+//                          reads boat_feedback in crew.<crew>, race_state, crew_rhythm
 //   integrator-<crew>      (integrators: shared -> one "integrator" for every crew)
 //                          reads rower_sample of its crews' partitions, race_state;
-//                          publishes boat_state, boat_feedback, seat_loads, stroke_metrics, status
-//   opponents              publishes boat_state, status; reads race_state
-//   race                   publishes race_state, status; reads boat_state, race_control
+//                          publishes boat_state, boat_feedback, seat_loads, stroke_metrics in
+//                          its crews' partitions only, and status
+//   opponents              publishes boat_state in "opponents" only, status; reads race_state
+//   race                   publishes race_state (the only identity that may), status; reads
+//                          boat_state of every crew's partition and "opponents", race_control
 //   recorder, gateway      read (every topic, every crew's partition; the gateway what the
 //                          console shows); publish only their status heartbeat
 //   operator               the command-line tools (topics, echo, status): reads everything,
@@ -28,8 +34,19 @@ struct Identity {
   std::vector<TopicRule> subscribe;
 };
 
-/// The partition of crew `crew_id`'s rower samples in a secured session: "crew.<id>".
+/// The partition of crew `crew_id`'s topics (CrewTopics()) in a secured session: "crew.<id>".
 std::string CrewPartition(const std::string& crew_id);
+/// The partition of the opponents' boat_state in a secured session.
+inline const char* const kOpponentsPartition = "opponents";
+/// The topics published for one crew, in its partition in a secured session: rower_sample
+/// (its stations) and IntegratorTopics() (its integrator).
+const std::vector<std::string>& CrewTopics();
+/// boat_state, boat_feedback, seat_loads, stroke_metrics.
+const std::vector<std::string>& IntegratorTopics();
+/// Every crew's partition, in the session file's order.
+std::vector<std::string> CrewPartitions(const race::SessionFile& s);
+/// The partitions of boat_state: every crew's and kOpponentsPartition.
+std::vector<std::string> BoatStatePartitions(const race::SessionFile& s);
 
 std::string StationIdentity(const std::string& crew_id, int seat);
 /// "integrator-<crew>" for one crew, "integrator" for several (integrators: shared).
