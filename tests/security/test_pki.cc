@@ -3,6 +3,7 @@
 // identity's permissions grant what docs/operations.md says.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +81,63 @@ TEST(SecurityPki, StationPermissionsNameOnlyItsCrewPartition) {
   EXPECT_NE(xml.find("<partition>crew.a</partition>"), std::string::npos);
   EXPECT_EQ(xml.find("crew.b"), std::string::npos);
   EXPECT_EQ(xml.find("<topic>boat_state</topic>"), std::string::npos) << "a station publishes no boat state";
+}
+
+// The partitions identity `id` may use for `topic` as publisher (`publish`) or
+// subscriber; {"-"} if no rule names it. Fails the test if two rules name it.
+std::vector<std::string> PartitionsOf(const Identity& id, const std::string& topic, bool publish) {
+  std::vector<std::string> out = {"-"};
+  int rules = 0;
+  for (const TopicRule& r : publish ? id.publish : id.subscribe) {
+    if (std::find(r.topics.begin(), r.topics.end(), topic) == r.topics.end()) continue;
+    ++rules;
+    out = r.partitions;
+  }
+  EXPECT_LE(rules, 1) << id.name << ": " << topic << " named by " << rules << " rules (Fast DDS takes the first)";
+  return out;
+}
+
+const Identity& Named(const std::vector<Identity>& ids, const std::string& name) {
+  for (const auto& i : ids) {
+    if (i.name == name) return i;
+  }
+  throw Error("no identity " + name);
+}
+
+TEST(SecurityPki, IntegratorsPublishOnlyInTheirCrewsPartitionsAndOnlyRacePublishesRaceState) {
+  using V = std::vector<std::string>;
+  const auto ids = SessionIdentities(TwoCrewSession());
+  for (const std::string topic : {"boat_state", "boat_feedback", "seat_loads", "stroke_metrics"}) {
+    EXPECT_EQ(PartitionsOf(Named(ids, "integrator-a"), topic, true), V{"crew.a"}) << topic;
+    EXPECT_EQ(PartitionsOf(Named(ids, "integrator-b"), topic, true), V{"crew.b"}) << topic;
+    for (const std::string other : {"station-a-1", "race", "recorder", "gateway", "operator"}) {
+      EXPECT_EQ(PartitionsOf(Named(ids, other), topic, true), V{"-"}) << other << " may publish " << topic;
+    }
+  }
+  EXPECT_EQ(PartitionsOf(Named(ids, "opponents"), "boat_state", true), V{"opponents"});
+  EXPECT_EQ(PartitionsOf(Named(ids, "opponents"), "seat_loads", true), V{"-"});
+  for (const auto& id : ids) {
+    EXPECT_EQ(PartitionsOf(id, "race_state", true), id.name == "race" ? V{} : V{"-"}) << id.name;
+    for (const bool publish : {true, false}) {
+      for (const auto& r : publish ? id.publish : id.subscribe) {
+        for (const auto& t : r.topics) PartitionsOf(id, t, publish);  // each topic by one rule only
+      }
+    }
+  }
+  const V boats = {"crew.a", "crew.b", "opponents"};
+  for (const std::string reader : {"race", "gateway", "recorder", "operator"}) {
+    EXPECT_EQ(PartitionsOf(Named(ids, reader), "boat_state", false), boats) << reader;
+  }
+  EXPECT_EQ(PartitionsOf(Named(ids, "station-a-1"), "boat_feedback", false), V{"crew.a"});
+  EXPECT_EQ(PartitionsOf(Named(ids, "station-a-1"), "race_state", false), V{});
+  EXPECT_EQ(PartitionsOf(Named(ids, "integrator-a"), "rower_sample", false), V{"crew.a"});
+  EXPECT_EQ(PartitionsOf(Named(ids, "gateway"), "stroke_metrics", false), (V{"crew.a", "crew.b"}));
+
+  race::SessionFile shared = TwoCrewSession();
+  shared.shared_integrator = true;
+  const auto sids = SessionIdentities(shared);
+  EXPECT_EQ(PartitionsOf(Named(sids, "integrator"), "boat_state", true), (V{"crew.a", "crew.b"}));
+  EXPECT_EQ(PartitionsOf(Named(sids, "integrator"), "rower_sample", false), (V{"crew.a", "crew.b"}));
 }
 
 TEST(SecurityPki, XsDateTimeIsUtc) {
