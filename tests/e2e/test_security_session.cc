@@ -4,21 +4,27 @@
 // recorder (an enrolled, reader-only identity) records every crew's rower samples from
 // their partitions, and an unenrolled participant in this test process, on the same
 // domain, hears nothing of it; `crewsim status --pki DIR` (the operator identity) lists
-// the processes, `crewsim status` without it none. Domains 112 (Fast DDS), 113 (Cyclone DDS).
+// the processes, `crewsim status` without it none. The crew's boat topics are in its
+// partition crew.duo and the pace boat's boat_state in "opponents": the race service, the
+// recorder and the coach console (--gateway) read both, and refuse nothing.
+// Domains 112 (Fast DDS), 113 (Cyclone DDS).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 #include <unistd.h>
 
 #include "crewsim/msg/boat_state.h"
 #include "crewsim/msg/race_state.h"
 #include "crewsim/transport/participant.h"
+#include "gateway_client.h"
 
 #ifndef CREWSIM_EXE
 #error "CREWSIM_EXE must name the crewsim executable"
@@ -53,6 +59,23 @@ std::string Run(const std::string& cmd, int* rc) {
   return out;
 }
 
+// The distance_m of every boat in the gateway's /state.json (its "boats" array).
+std::vector<double> BoatDistances(const std::string& json) {
+  std::vector<double> out;
+  const auto end = json.find("\"processes\"");
+  for (auto at = json.find("\"distance_m\":"); at != std::string::npos && at < end;
+       at = json.find("\"distance_m\":", at + 1)) {
+    out.push_back(std::atof(json.c_str() + at + 13));
+  }
+  return out;
+}
+
+// Value of `key=` in `out` (the launch's output), -1 if absent.
+long long CounterIn(const std::string& out, const std::string& key) {
+  const auto at = out.find(" " + key + "=");
+  return at == std::string::npos ? -1 : std::atoll(out.c_str() + at + key.size() + 2);
+}
+
 std::size_t CsvRows(const fs::path& file) {
   std::ifstream in(file);
   std::size_t n = 0;
@@ -84,13 +107,15 @@ void RunSecuredSession(Vendor vendor, int domain) {
 
   const fs::path rec = dir / "rec";
   const std::string dds = std::string(crewsim::transport::VendorName(vendor));
+  const int port = crewsim::e2e::FreePort();
   std::FILE* launch = ::popen(("timeout 90 " + exe + " launch " + session.string() + " --dds " + dds + " --record " +
-                               rec.string() + " 2>&1")
+                               rec.string() + " --gateway 127.0.0.1:" + std::to_string(port) + " 2>&1")
                                   .c_str(),
                               "r");
   ASSERT_NE(launch, nullptr);
   // While it runs: the operator identity sees every process's heartbeat, no identity sees nothing.
-  std::this_thread::sleep_for(std::chrono::seconds(6));
+  std::this_thread::sleep_for(std::chrono::seconds(8));  // the countdown (3 s) over, the boats under way
+  const std::string console = crewsim::e2e::Body(crewsim::e2e::Get(port, "/state.json"));
   const std::string tool = exe + " status --dds " + dds + " --domain " + std::to_string(domain) + " --wait 3";
   int status_rc = 0;
   const std::string seen = Run(tool + " --pki " + (dir / "pki").string(), &status_rc);
@@ -106,10 +131,20 @@ void RunSecuredSession(Vendor vendor, int domain) {
   EXPECT_NE(out.find("crewsim launch: secured (DDS Security)"), std::string::npos) << out;
   EXPECT_NE(out.find("Results: race heat, 60 m (finished)"), std::string::npos) << out;
   EXPECT_NE(out.find("duo              0:"), std::string::npos) << "the crew has a finish time:\n" << out;
+  EXPECT_NE(out.find("fast             0:"), std::string::npos) << "the pace boat (partition opponents) too:\n" << out;
+  EXPECT_GT(CounterIn(out, "reports_fast"), 100) << out;
+  EXPECT_EQ(CounterIn(out, "refused_wrong_partition"), 0) << out;
+  EXPECT_EQ(CounterIn(out, "refused_race_state"), 0) << out;
+  // The console showed both boats under way (read from crew.duo and opponents).
+  const std::vector<double> shown = BoatDistances(console);
+  ASSERT_EQ(shown.size(), 2u) << console;
+  for (double d : shown) EXPECT_GT(d, 1.0) << console;
   // The recorder read both stations' samples from the crew's partition, and the boats.
   EXPECT_GT(CsvRows(rec / "rower_sample.csv"), 2000u) << out;
   EXPECT_GT(CsvRows(rec / "boat_state.csv"), 1000u) << out;
   EXPECT_GT(CsvRows(rec / "race_state.csv"), 10u) << out;
+  EXPECT_GT(CsvRows(rec / "seat_loads.csv"), 500u) << out;
+  EXPECT_GT(CsvRows(rec / "stroke_metrics.csv"), 3u) << out;
   EXPECT_EQ(states->matched_writers(), 0);
   EXPECT_FALSE(states->take().has_value()) << "the unenrolled participant received a boat state";
   EXPECT_FALSE(races->take().has_value()) << "the unenrolled participant received a race state";
