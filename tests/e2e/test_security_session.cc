@@ -6,7 +6,8 @@
 // domain, hears nothing of it; `crewsim status --pki DIR` (the operator identity) lists
 // the processes, `crewsim status` without it none. The crew's boat topics are in its
 // partition crew.duo and the pace boat's boat_state in "opponents": the race service, the
-// recorder and the coach console (--gateway) read both, and refuse nothing.
+// recorder and the coach console (--gateway) read both, and refuse nothing; `crewsim echo
+// boat_state --partition crew.duo --pki DIR` (the operator) reads the crew's.
 // Domains 112 (Fast DDS), 113 (Cyclone DDS).
 #include <gtest/gtest.h>
 
@@ -116,6 +117,12 @@ void RunSecuredSession(Vendor vendor, int domain) {
   // While it runs: the operator identity sees every process's heartbeat, no identity sees nothing.
   std::this_thread::sleep_for(std::chrono::seconds(8));  // the countdown (3 s) over, the boats under way
   const std::string console = crewsim::e2e::Body(crewsim::e2e::Get(port, "/state.json"));
+  // The operator's echo of the crew's boat states, in the crew's partition.
+  int echo_rc = 0;
+  const std::string echoed = Run(exe + " echo boat_state --dds " + dds + " --domain " + std::to_string(domain) +
+                                     " --partition crew.duo --pki " + (dir / "pki").string() +
+                                     " --count 20 --timeout 5 --quiet",
+                                 &echo_rc);
   const std::string tool = exe + " status --dds " + dds + " --domain " + std::to_string(domain) + " --wait 3";
   int status_rc = 0;
   const std::string seen = Run(tool + " --pki " + (dir / "pki").string(), &status_rc);
@@ -126,6 +133,10 @@ void RunSecuredSession(Vendor vendor, int domain) {
   rc = ::pclose(launch);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(seen.find("integrator-duo"), std::string::npos) << "crewsim status --pki (operator):\n" << seen;
+  EXPECT_EQ(echo_rc, 0) << "crewsim echo boat_state --partition crew.duo --pki (operator):\n" << echoed;
+  const auto received_at = echoed.find(" received");
+  ASSERT_NE(received_at, std::string::npos) << echoed;
+  EXPECT_GE(std::atoll(echoed.c_str() + echoed.rfind(' ', received_at - 1) + 1), 20) << echoed;
   EXPECT_NE(seen.find("station-duo-2"), std::string::npos) << seen;
   EXPECT_EQ(unseen.find("integrator-duo"), std::string::npos) << "crewsim status without --pki:\n" << unseen;
   EXPECT_NE(out.find("crewsim launch: secured (DDS Security)"), std::string::npos) << out;
