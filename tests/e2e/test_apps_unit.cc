@@ -1,6 +1,7 @@
 // Unit tests of crewsim::apps without DDS traffic: message conversion round
-// trips, the process list of `crewsim launch`, AppOptions bounds, and the
-// subcommands' exit codes for usage and file errors.
+// trips, the process list of `crewsim launch`, AppOptions bounds, the readers'
+// partitions, and the subcommands' exit codes for usage and file errors (plus one
+// in-process DDS test of a reader per partition, AppsPartitions).
 #include <sched.h>
 
 #include <limits>
@@ -9,12 +10,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
 
 #include "crewsim/apps/apps.h"
 #include "crewsim/convert/physics.h"
@@ -24,6 +29,7 @@
 #include "crewsim/util/check.h"
 #include <nlohmann/json.hpp>
 
+#include "app_util.h"       // common/apps/src (white-box)
 #include "console_state.h"  // common/apps/src (white-box)
 #include "status_beacon.h"  // common/apps/src (white-box)
 
@@ -493,7 +499,6 @@ TEST(AppsRealtime, SchedFifoIsSetAndUndone) {
   EXPECT_EQ(sched_getscheduler(0), SCHED_OTHER);
   EXPECT_THROW(SetRealtimePriority(100, &why), Error);
 }
-
 }  // namespace
 }  // namespace crewsim::apps
 
@@ -701,6 +706,96 @@ TEST(AppsGateway, NoBoatStateIsShownBeforeTheStartSignalNorOneFarAheadOfIt) {
   EXPECT_EQ(j.at("boats")[0].at("distance_m"), 20.0);
   EXPECT_EQ(j.at("refused").at("no_start_signal"), 2);
   EXPECT_EQ(j.at("refused").at("time_ahead"), 1);
+}
+
+std::string TwoCrewYaml(int domain) {
+  return "session: unit2\n"
+         "dds: {vendor: cyclonedds, domain: " + std::to_string(domain) + ", network: loopback}\n"
+         "crews:\n"
+         "  - id: a\n    boat: 1x\n    seats:\n      - {name: A, height_m: 1.80, mass_kg: 78}\n"
+         "  - id: b\n    boat: 1x\n    seats:\n      - {name: B, height_m: 1.80, mass_kg: 78}\n"
+         "opponents:\n"
+         "  - {id: pace, kind: pace, split_500m_s: 100}\n"
+         "races:\n"
+         "  - {id: heat, distance_m: 500, lanes: [a, b, pace]}\n";
+}
+
+// The partitions a reader reads (ReadPartitions): secured, a crew's topic in every crew's
+// partition with its boat, boat_state also in the opponents' with theirs; every other
+// topic, and everything unsecured, in the default partition with any boat.
+TEST(AppsPartitions, ReadPartitionsOfASecuredAndAnUnsecuredSession) {
+  const race::SessionFile s = race::ParseSessionText(TwoCrewYaml(95), "/tmp/unit2.yaml");
+  AppOptions secured;
+  secured.session_path = s.path;
+  secured.pki_dir = "/nonexistent/pki";  // ReadPartitions only asks whether the session is secured
+  const auto boats = ReadPartitions(s, secured, "boat_state");
+  ASSERT_EQ(boats.size(), 3u);
+  EXPECT_EQ(boats[0].partition, "crew.a");
+  EXPECT_EQ(boats[0].boats, std::vector<std::uint32_t>{1});
+  EXPECT_EQ(boats[1].partition, "crew.b");
+  EXPECT_EQ(boats[2].partition, "opponents");
+  EXPECT_EQ(boats[2].boats, std::vector<std::uint32_t>{3});
+  EXPECT_FALSE(boats[0].Allows(2));
+  EXPECT_EQ(ReadPartitions(s, secured, "seat_loads").size(), 2u);
+  const auto race_state = ReadPartitions(s, secured, "race_state");
+  ASSERT_EQ(race_state.size(), 1u);
+  EXPECT_EQ(race_state[0].partition, "");
+  AppOptions plain;
+  plain.session_path = s.path;
+  const auto all = ReadPartitions(s, plain, "boat_state");
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(all[0].partition, "");
+  EXPECT_TRUE(all[0].Allows(2));
+  EXPECT_EQ(CrewTopicQos(s, plain, "boat_state", "a").partition, "");
+  EXPECT_EQ(CrewTopicQos(s, secured, "stroke_metrics", "b").partition, "crew.b");
+  EXPECT_EQ(OpponentsBoatStateQos(s, secured).partition, "opponents");
+  EXPECT_THROW(CrewTopicQos(s, secured, "race_state", "a"), Error);
+}
+
+// ReadEveryPartition over real DDS (Cyclone DDS, domain 95, unsecured: it shares the domain
+// with the secured SecurityPartitions test, whose participants never match an unsecured
+// one) with a secured session's partitions: the reader of crew.a takes boat 1 and refuses,
+// and counts, boat 2 (crew b's) published there; boat 2 in crew.b is taken.
+TEST(AppsPartitions, AReaderOfACrewsPartitionRefusesAnotherCrewsBoat) {
+  const race::SessionFile s = race::ParseSessionText(TwoCrewYaml(95), "/tmp/unit2.yaml");
+  AppOptions secured;
+  secured.session_path = s.path;
+  secured.pki_dir = "/nonexistent/pki";
+  transport::ParticipantConfig c;
+  c.vendor = transport::Vendor::kCycloneDds;
+  c.domain_id = 95;
+  c.name = "apps-partitions";
+  transport::Participant p(c);
+  std::atomic<std::uint64_t> refused{0};
+  std::mutex mu;
+  std::map<std::uint32_t, int> taken;
+  const auto readers = ReadEveryPartition<msg::BoatState>(
+      p, s, secured, "boat_state", &refused, [&](const msg::BoatState& b, const transport::SampleOrigin&) {
+        std::lock_guard<std::mutex> lock(mu);
+        ++taken[b.boat_id];
+      });
+  ASSERT_EQ(readers.size(), 3u);
+  auto in_a = p.create_writer<msg::BoatState>("boat_state", CrewTopicQos(s, secured, "boat_state", "a"));
+  auto in_b = p.create_writer<msg::BoatState>("boat_state", CrewTopicQos(s, secured, "boat_state", "b"));
+  const auto done = [&] {
+    std::lock_guard<std::mutex> lock(mu);
+    return refused.load() >= 10 && taken[1] >= 10 && taken[2] >= 10;
+  };
+  for (int i = 0; i < 500 && !done(); ++i) {  // at most about 5 s
+    msg::BoatState b{};
+    b.t = 0.01 * i;
+    b.boat_id = 1;
+    in_a->write(b);
+    b.boat_id = 2;
+    in_a->write(b);  // crew b's boat in crew a's partition
+    in_b->write(b);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::lock_guard<std::mutex> lock(mu);
+  EXPECT_GE(taken[1], 10);
+  EXPECT_GE(taken[2], 10);
+  EXPECT_GE(refused.load(), 10u);
+  EXPECT_LE(taken[2], taken[1] + 5) << "boat 2 taken only from crew.b (one writer, as boat 1 from crew.a)";
 }
 
 }  // namespace
