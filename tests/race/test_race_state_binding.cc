@@ -2,8 +2,8 @@
 // RaceRuntime's publications: a race service's states are believed, an intruder's
 // start signal (published more often) is refused and counted while the service is
 // heard; a service restarted with a new publication binds once the old one has been
-// silent for rebind_after_s and is then held against the intruder; an intruder heard first holds the binding (the limit of
-// "first publication" without DDS Security).
+// silent for rebind_after_s and is then held against the intruder; an intruder heard first
+// holds the binding (the limit of "first publication" without DDS Security).
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -122,7 +122,8 @@ std::uint64_t RaceWatch::refused() const {
 }
 
 void PrintRaceStateRefusals(const std::string& role, const RaceWatch& watch) {
-  std::printf("counters: race_watch %s refused_race_state=%llu\n", role.c_str(), static_cast<unsigned long long>(watch.refused()));
+  std::printf("counters: race_watch %s refused_race_state=%llu\n", role.c_str(),
+              static_cast<unsigned long long>(watch.refused()));
   std::fflush(stdout);
 }
 

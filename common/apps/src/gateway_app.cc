@@ -155,10 +155,59 @@ std::uint64_t Push(HttpServer& server, const ConsoleState& state, const StrokeCu
   return events;
 }
 
-std::uint64_t RaceRefused(std::mutex& mu, const race::RaceStateBinding& b) {
-  std::lock_guard<std::mutex> lock(mu);
-  return b.refused();
-}
+// What the console reads, into `state` and `curves`. With the publication of each state:
+// a display shows a boat's bound integrator or opponents' writer only, as race control does
+// (display_gate.h). Secured: a reader per crew partition (and the opponents'), each
+// refusing a boat not of its partition (wrong_partition). race_state: of the first
+// publication heard (race_state_binding.h), as the stations take it.
+struct GatewayReaders {
+  std::atomic<std::uint64_t> wrong_partition{0};
+  std::mutex race_mu;
+  race::RaceStateBinding race_binding;
+  std::map<std::uint32_t, int> stroke_seat;  // boat -> its stroke seat (the highest)
+  // The readers last: destroyed first, so no callback runs on what they point to.
+  ReaderSet<msg::BoatState> boats;
+  ReaderSet<msg::StrokeMetrics> strokes;
+  ReaderSet<msg::RowerSample> samples;
+  ReaderSet<msg::SeatLoads> loads;
+  std::unique_ptr<transport::Reader<msg::RaceState>> races;
+  std::unique_ptr<transport::Reader<msg::Status>> statuses;
+
+  GatewayReaders(transport::Participant& p, const race::SessionFile& s, const AppOptions& o, ConsoleState& state,
+                 StrokeCurves& curves)
+      : race_binding({race::RaceStateRebindAfterS(s.rates.race_state_hz, o.speed)}) {
+    for (const auto& c : s.crews) stroke_seat[static_cast<std::uint32_t>(c.number)] = static_cast<int>(c.seats.size());
+    using Origin = transport::SampleOrigin;
+    boats = ReadEveryPartition<msg::BoatState>(p, s, o, "boat_state", &wrong_partition,
+                                               [&state, &curves](const msg::BoatState& b, const Origin& from) {
+                                                 if (state.OnBoat(b, from.publication.key(), transport::NowNs())) {
+                                                   curves.OnBoat(b);
+                                                 }
+                                               });
+    strokes = ReadEveryPartition<msg::StrokeMetrics>(
+        p, s, o, "stroke_metrics", &wrong_partition,
+        [this, &state, &curves](const msg::StrokeMetrics& m, const Origin&) {
+          state.OnStroke(m);
+          const auto it = stroke_seat.find(m.boat_id);
+          curves.OnStroke(m, it != stroke_seat.end() ? it->second : 0);
+        });
+    samples = ReadEveryPartition<msg::RowerSample>(
+        p, s, o, "rower_sample", &wrong_partition,
+        [&curves](const msg::RowerSample& m, const Origin&) { curves.OnSample(m); });
+    loads = ReadEveryPartition<msg::SeatLoads>(
+        p, s, o, "seat_loads", &wrong_partition,
+        [&curves](const msg::SeatLoads& m, const Origin&) { curves.OnLoads(m); });
+    races = p.create_reader_with_origin<msg::RaceState>([this, &state](const msg::RaceState& r, const Origin& from) {
+      std::lock_guard<std::mutex> lock(race_mu);
+      if (race_binding.Accept(from.publication.key(), transport::NowNs())) state.OnRace(r);
+    });
+    statuses = p.create_reader<msg::Status>([&state](const msg::Status& st) { state.OnStatus(st); });
+  }
+  std::uint64_t race_refused() {
+    std::lock_guard<std::mutex> lock(race_mu);
+    return race_binding.refused();
+  }
+};
 
 void PrintCounters(const HttpServer& server, std::uint64_t events, const DisplayGateCounts& refused,
                    std::uint64_t wrong_partition, std::uint64_t race_state_refused) {
@@ -170,7 +219,8 @@ void PrintCounters(const HttpServer& server, std::uint64_t events, const Display
     std::printf(" refused_%s=%llu", race::BoatStateVerdictName(v), static_cast<unsigned long long>(refused.gate[v]));
   }
   std::printf(" refused_no_start_signal=%llu refused_wrong_partition=%llu refused_race_state=%llu\n",
-              static_cast<unsigned long long>(refused.no_start_signal), static_cast<unsigned long long>(wrong_partition),
+              static_cast<unsigned long long>(refused.no_start_signal),
+              static_cast<unsigned long long>(wrong_partition),
               static_cast<unsigned long long>(race_state_refused));
   std::fflush(stdout);
 }
@@ -189,38 +239,8 @@ int GatewayApp::Run() {
   gate.log = [](const std::string& l) { LogLine("gateway", l); };
   ConsoleState state(s, gate);
   StrokeCurves curves;
-  std::map<std::uint32_t, int> stroke_seat;  // boat -> its stroke seat (the highest)
-  for (const auto& c : s.crews) stroke_seat[static_cast<std::uint32_t>(c.number)] = static_cast<int>(c.seats.size());
   transport::Participant p(MakeParticipantConfig(s, o_, "gateway"));
-  // With the publication of each state: a display shows a boat's bound integrator or
-  // opponents' writer only, as race control does (display_gate.h). Secured: a reader per
-  // crew partition (and the opponents'), each refusing a boat not of its partition.
-  std::atomic<std::uint64_t> wrong_partition{0};
-  const auto boats = ReadEveryPartition<msg::BoatState>(
-      p, s, o_, "boat_state", &wrong_partition, [&](const msg::BoatState& b, const transport::SampleOrigin& o) {
-        if (state.OnBoat(b, o.publication.key(), transport::NowNs())) curves.OnBoat(b);
-      });
-  // race_state of the first publication heard (race_state_binding.h), as the stations do.
-  std::mutex race_mu;
-  race::RaceStateBinding race_binding({race::RaceStateRebindAfterS(s.rates.race_state_hz, o_.speed)});
-  auto races = p.create_reader_with_origin<msg::RaceState>([&](const msg::RaceState& r,
-                                                              const transport::SampleOrigin& o) {
-    std::lock_guard<std::mutex> lock(race_mu);
-    if (race_binding.Accept(o.publication.key(), transport::NowNs())) state.OnRace(r);
-  });
-  const auto strokes = ReadEveryPartition<msg::StrokeMetrics>(
-      p, s, o_, "stroke_metrics", &wrong_partition, [&](const msg::StrokeMetrics& m, const transport::SampleOrigin&) {
-        state.OnStroke(m);
-        const auto it = stroke_seat.find(m.boat_id);
-        curves.OnStroke(m, it != stroke_seat.end() ? it->second : 0);
-      });
-  const auto samples = ReadEveryPartition<msg::RowerSample>(
-      p, s, o_, "rower_sample", &wrong_partition,
-      [&](const msg::RowerSample& m, const transport::SampleOrigin&) { curves.OnSample(m); });
-  const auto loads = ReadEveryPartition<msg::SeatLoads>(
-      p, s, o_, "seat_loads", &wrong_partition,
-      [&](const msg::SeatLoads& m, const transport::SampleOrigin&) { curves.OnLoads(m); });
-  auto statuses = p.create_reader<msg::Status>([&](const msg::Status& st) { state.OnStatus(st); });
+  GatewayReaders readers(p, s, o_, state, curves);
   const double lease_s = transport::Participant::TopicQos("status").lease_duration;
   const HttpLimits limits = LimitsOf(g_);
   const std::string chartjs = LoadChartJs(g_.chartjs_dir);
@@ -247,7 +267,7 @@ int GatewayApp::Run() {
     events += Push(server, state, curves, lease_s, curves_due);
   }
   beacon.SetState(msg::kProcStopping);
-  PrintCounters(server, events, state.refused(), wrong_partition.load(), RaceRefused(race_mu, race_binding));
+  PrintCounters(server, events, state.refused(), readers.wrong_partition.load(), readers.race_refused());
   return 0;
 }
 

@@ -84,7 +84,9 @@ std::vector<Identity> SessionIdentities(const race::SessionFile& s) {
     for (const auto& c : crew_ids) out.push_back(Integrator(IntegratorIdentity({c}), {c}));
   }
   out.push_back({"opponents", {{{"boat_state"}, {kOpponentsPartition}}, {{"status"}, {}}}, {{{"race_state"}, {}}}});
-  out.push_back({"race", {{{"race_state", "status"}, {}}}, {{{"boat_state"}, BoatStatePartitions(s)}, {{"race_control"}, {}}}});
+  out.push_back({"race",
+                 {{{"race_state", "status"}, {}}},
+                 {{{"boat_state"}, BoatStatePartitions(s)}, {{"race_control"}, {}}}});
   out.push_back({"recorder", {{{"status"}, {}}}, ReadEverything(s)});
   out.push_back({"gateway", {{{"status"}, {}}},
                  {{{"race_state", "crew_rhythm", "status"}, {}},
