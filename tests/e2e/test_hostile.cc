@@ -4,10 +4,14 @@
 //    the fix the race service believed it and the crew "finished" 1st at once), and
 //  * copies seat 1's header.writer_id off the topic and publishes that seat's samples
 //    0.2-1 s ahead (before the fix the integrator took them and then rejected the real
-//    station's samples as time_not_increasing).
+//    station's samples as time_not_increasing), and
+//  * once the race is under way, republishes every race_state with the start signal 30 s
+//    later (the processes bound race_state to the race service's publication at their start,
+//    race_state_binding.h; a process joining after the forger could bind it instead).
 // Now the race service binds the boat to its integrator's publication and the integrator
 // the seat to its station's publication (the writer GUID of the sample info): both
-// copies are refused and counted, and the race is rowed as if the outsider were not there.
+// copies are refused and counted, and the race is rowed as if the outsider were not there;
+// the stations, the integrator, the opponents and the gateway refuse the forged race states.
 // Both vendors (domains 182 and 183). E2eHostileGateway: the same outsider beside the coach
 // console (`crewsim gateway`), whose displays show only the bound publication's states
 // (domain 219: the assigned 240-244 are beyond the RTPS port mapping, session files
@@ -53,9 +57,12 @@ class Outsider {
     mouth_ = std::make_unique<transport::Participant>(c);
     states_w_ = mouth_->create_writer<msg::BoatState>();
     samples_w_ = mouth_->create_writer<msg::RowerSample>();
+    races_w_ = mouth_->create_writer<msg::RaceState>();
     states_r_ = ears_->create_reader<msg::BoatState>([this](const msg::BoatState& b) { OnState(b); });
     samples_r_ = ears_->create_reader_with_origin<msg::RowerSample>(
         [this](const msg::RowerSample& m, const transport::SampleOrigin& o) { OnSample(m, o); });
+    races_r_ = ears_->create_reader_with_origin<msg::RaceState>(
+        [this](const msg::RaceState& r, const transport::SampleOrigin& o) { OnRace(r, o); });
     worker_ = std::thread([this] { Run(); });
   }
   ~Outsider() {
@@ -67,9 +74,11 @@ class Outsider {
     worker_.join();
     states_r_.reset();
     samples_r_.reset();
+    races_r_.reset();
   }
   std::uint64_t forged_states() const { return forged_states_; }
   std::uint64_t forged_samples() const { return forged_samples_; }
+  std::uint64_t forged_races() const { return forged_races_; }
 
  private:
   void OnState(const msg::BoatState& b) {
@@ -97,6 +106,17 @@ class Outsider {
       ++forged_samples_;
     });
   }
+  void OnRace(const msg::RaceState& r, const transport::SampleOrigin& o) {
+    if (race_service_ == 0) race_service_ = o.publication.key();  // the first heard is the race service
+    if (o.publication.key() != race_service_ || r.phase != msg::kRaceRacing) return;
+    msg::RaceState f = r;
+    f.header = {};
+    f.t_start_ns += 30'000'000'000;  // "the start is 30 s later"
+    Queue([this, f] {
+      races_w_->write(f);
+      ++forged_races_;
+    });
+  }
   void Queue(std::function<void()> job) {
     {
       std::lock_guard<std::mutex> l(mu_);
@@ -122,10 +142,12 @@ class Outsider {
   std::unique_ptr<transport::Participant> ears_, mouth_;
   std::unique_ptr<transport::Writer<msg::BoatState>> states_w_;
   std::unique_ptr<transport::Writer<msg::RowerSample>> samples_w_;
+  std::unique_ptr<transport::Writer<msg::RaceState>> races_w_;
   std::unique_ptr<transport::Reader<msg::BoatState>> states_r_;
   std::unique_ptr<transport::Reader<msg::RowerSample>> samples_r_;
-  std::uint64_t n_states_ = 0, n_samples_ = 0, station_ = 0;  // reader threads only
-  std::atomic<std::uint64_t> forged_states_{0}, forged_samples_{0};
+  std::unique_ptr<transport::Reader<msg::RaceState>> races_r_;
+  std::uint64_t n_states_ = 0, n_samples_ = 0, station_ = 0, race_service_ = 0;  // reader threads only
+  std::atomic<std::uint64_t> forged_states_{0}, forged_samples_{0}, forged_races_{0};
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<std::function<void()>> jobs_;
@@ -163,6 +185,14 @@ TEST_P(E2eHostile, CopiedBoatStatesAndSeatSamplesChangeNothing) {
   EXPECT_EQ(run.Counter("integrator/duo", "invalid_time"), 0);
   EXPECT_EQ(run.Counter("integrator/duo", "seat_absences"), 0);
   ExpectLoadsForEverySeat(run, "duo");
+  // The start signal: every process that takes it from race_state refused the forgeries.
+  EXPECT_GT(outsider.forged_races(), 20u);
+  std::printf("forged race states: %llu; refused_race_state:", static_cast<unsigned long long>(outsider.forged_races()));
+  for (const char* name : {"station/duo/1", "station/duo/2", "integrator/duo", "opponents"}) {
+    EXPECT_GT(run.Counter(name, "refused_race_state"), 20) << name;
+    std::printf(" %s=%lld", name, run.Counter(name, "refused_race_state"));
+  }
+  std::printf("\n");
 }
 
 // The console and a rig display during the session, every 100 ms: the duo's distance as
@@ -223,6 +253,8 @@ TEST(E2eHostileGateway, CopiedBoatStatesAreNotShownOnTheDisplays) {
   EXPECT_EQ(run.Counter("gateway", "refused_implausible_jump"), 0);  // its own integrator never jumps
   EXPECT_EQ(run.Counter("gateway", "refused_time_ahead"), 0);
   EXPECT_GT(run.Counter("race", "refused_foreign_publication"), 20);
+  EXPECT_GT(outsider.forged_races(), 20u);
+  EXPECT_GT(run.Counter("gateway", "refused_race_state"), 20);
   EXPECT_FALSE(run.Lines("gateway", "not shown: a state of duo (foreign_publication, 1 so far)").empty());
 }
 
