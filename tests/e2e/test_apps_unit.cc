@@ -724,7 +724,7 @@ std::string TwoCrewYaml(int domain) {
 // partition with its boat, boat_state also in the opponents' with theirs; every other
 // topic, and everything unsecured, in the default partition with any boat.
 TEST(AppsPartitions, ReadPartitionsOfASecuredAndAnUnsecuredSession) {
-  const race::SessionFile s = race::ParseSessionText(TwoCrewYaml(95), "/tmp/unit2.yaml");
+  const race::SessionFile s = race::ParseSessionText(TwoCrewYaml(84), "/tmp/unit2.yaml");
   AppOptions secured;
   secured.session_path = s.path;
   secured.pki_dir = "/nonexistent/pki";  // ReadPartitions only asks whether the session is secured
@@ -752,18 +752,17 @@ TEST(AppsPartitions, ReadPartitionsOfASecuredAndAnUnsecuredSession) {
   EXPECT_THROW(CrewTopicQos(s, secured, "race_state", "a"), Error);
 }
 
-// ReadEveryPartition over real DDS (Cyclone DDS, domain 95, unsecured: it shares the domain
-// with the secured SecurityPartitions test, whose participants never match an unsecured
-// one) with a secured session's partitions: the reader of crew.a takes boat 1 and refuses,
+// ReadEveryPartition over real DDS (Cyclone DDS, domain 84, unsecured) with a secured
+// session's partitions: the reader of crew.a takes boat 1 and refuses,
 // and counts, boat 2 (crew b's) published there; boat 2 in crew.b is taken.
 TEST(AppsPartitions, AReaderOfACrewsPartitionRefusesAnotherCrewsBoat) {
-  const race::SessionFile s = race::ParseSessionText(TwoCrewYaml(95), "/tmp/unit2.yaml");
+  const race::SessionFile s = race::ParseSessionText(TwoCrewYaml(84), "/tmp/unit2.yaml");
   AppOptions secured;
   secured.session_path = s.path;
   secured.pki_dir = "/nonexistent/pki";
   transport::ParticipantConfig c;
   c.vendor = transport::Vendor::kCycloneDds;
-  c.domain_id = 95;
+  c.domain_id = 84;
   c.name = "apps-partitions";
   transport::Participant p(c);
   std::atomic<std::uint64_t> refused{0};
