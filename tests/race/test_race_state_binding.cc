@@ -68,7 +68,7 @@ TEST(RaceStateBinding, IntruderRefusedWhileTheServiceIsHeardRestartedServiceRebi
   constexpr double kHz = 10.0;
   RaceStateBindingParams bp;
   bp.rebind_after_s = RaceStateRebindAfterS(kHz, 1.0);
-  EXPECT_DOUBLE_EQ(bp.rebind_after_s, 1.3);  // 3 periods of 0.1 s + 1 s
+  EXPECT_DOUBLE_EQ(bp.rebind_after_s, 5.3);  // 3 periods of 0.1 s + 5 s
   Watcher w(bp);
   std::vector<std::int64_t> out;
   std::int64_t now = kEpochNs;
@@ -82,17 +82,17 @@ TEST(RaceStateBinding, IntruderRefusedWhileTheServiceIsHeardRestartedServiceRebi
   EXPECT_GE(w.binding.refused(), 499u);  // the intruder at 100 Hz for 5 s (its first sample came after the service's)
   EXPECT_EQ(w.binding.rebinds(), 0u);
 
-  // The service dies; 1 s later a restarted one (a new publication) resumes from its checkpoint.
+  // The service dies; 4 s later a restarted one (a new publication) resumes from its checkpoint.
   const RaceCheckpoint c = rt.Checkpoint("s", now);
-  now += 1'000'000'000;
+  now += 4'000'000'000;
   RaceRuntime again({Sprint()}, kHz, 1.0, Ports(&out));
   again.Resume(c, now);
   const std::uint64_t accepted_before = w.binding.accepted();
-  RunFor(again, &now, &out, w, kRestarted, false, 0.15);  // at most 1.2 s of silence: not yet
+  RunFor(again, &now, &out, w, kRestarted, false, 0.15);  // at most 4.2 s of silence: not yet
   EXPECT_EQ(w.binding.bound(), kService);
   EXPECT_EQ(w.binding.accepted(), accepted_before);
   // (An intruder publishing in this gap would bind first: the window DDS Security closes.)
-  RunFor(again, &now, &out, w, kRestarted, false, 0.5);
+  RunFor(again, &now, &out, w, kRestarted, false, 1.5);
   const std::uint64_t refused_before = w.binding.refused();
   RunFor(again, &now, &out, w, kRestarted, true, 2.0);
   EXPECT_GE(w.binding.refused() - refused_before, 199u);

@@ -11,7 +11,7 @@ void RaceStateBindingParams::validate() const {
 double RaceStateRebindAfterS(double race_state_hz, double speed) {
   util::RequireInRange("RaceStateRebindAfterS", "race_state_hz", race_state_hz, 0.5, 100.0, "Hz");
   util::RequireInRange("RaceStateRebindAfterS", "speed", speed, 0.1, 20.0);
-  return 3.0 / (race_state_hz * speed) + 1.0;
+  return 3.0 / (race_state_hz * speed) + 5.0;
 }
 
 RaceStateBinding::RaceStateBinding(RaceStateBindingParams params) : p_(params) { p_.validate(); }

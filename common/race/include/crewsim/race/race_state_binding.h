@@ -24,7 +24,11 @@ struct RaceStateBindingParams {
 };
 
 /// rebind_after_s for a race service publishing at `race_state_hz` (session rates) at
-/// `speed` (the session's time factor): three periods of its publication plus 1 s.
+/// `speed` (the session's time factor): three periods of its publication plus 5 s. The
+/// 5 s are for a loaded host: a race service starved for a second or two must not hand
+/// the binding to an outsider.
+/// A restarted race service is believed that much later; its race keeps its start time,
+/// so the processes lose nothing but its phase changes in that window.
 double RaceStateRebindAfterS(double race_state_hz, double speed);
 
 class RaceStateBinding {
