@@ -17,9 +17,10 @@ using nlohmann::json;
 ConsoleState::ConsoleState(race::SessionFile session, DisplayGateOptions gate)
     : s_(std::move(session)), gate_(s_, std::move(gate)) {}
 
-bool ConsoleState::OnBoat(const msg::BoatState& b, std::uint64_t publication, std::int64_t now_ns) {
+bool ConsoleState::OnBoat(const msg::BoatState& b, std::uint64_t publication,
+                          const std::function<std::int64_t()>& now) {
   std::lock_guard<std::mutex> lock(mu_);
-  if (!gate_.Admit(b, publication, now_ns)) return false;
+  if (!gate_.Admit(b, publication, now())) return false;
   auto [it, fresh] = boats_.try_emplace(b.boat_id, b);
   if (!fresh && b.t >= it->second.t) it->second = b;
   return true;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -25,10 +26,16 @@ class ConsoleState {
  public:
   ConsoleState(race::SessionFile session, DisplayGateOptions gate);
   // The readers' callbacks (any thread).
-  /// A boat state from `publication` (transport::PublicationId::key()) heard at wall time
-  /// `now_ns`; true if the gate admitted it (then it is shown, and only then may the
-  /// stroke curves take it).
-  bool OnBoat(const msg::BoatState& b, std::uint64_t publication, std::int64_t now_ns);
+  /// A boat state from `publication` (transport::PublicationId::key()), judged at wall
+  /// time `now()` (ns), read once the state's lock is held: a callback that waited for the
+  /// lock must not judge by the time before its wait, or a state computed meanwhile would
+  /// look ahead of the race clock. True if the gate admitted it (then it is shown, and only
+  /// then may the stroke curves take it).
+  bool OnBoat(const msg::BoatState& b, std::uint64_t publication, const std::function<std::int64_t()>& now);
+  /// The same, judged at the fixed wall time `now_ns` (tests with a fake clock).
+  bool OnBoat(const msg::BoatState& b, std::uint64_t publication, std::int64_t now_ns) {
+    return OnBoat(b, publication, [now_ns] { return now_ns; });
+  }
   void OnRace(const msg::RaceState& r);
   void OnStroke(const msg::StrokeMetrics& m);
   void OnStatus(const msg::Status& st);

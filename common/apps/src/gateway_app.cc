@@ -180,7 +180,7 @@ struct GatewayReaders {
     using Origin = transport::SampleOrigin;
     boats = ReadEveryPartition<msg::BoatState>(p, s, o, "boat_state", &wrong_partition,
                                                [&state, &curves](const msg::BoatState& b, const Origin& from) {
-                                                 if (state.OnBoat(b, from.publication.key(), transport::NowNs())) {
+                                                 if (state.OnBoat(b, from.publication.key(), transport::NowNs)) {
                                                    curves.OnBoat(b);
                                                  }
                                                });
