@@ -100,7 +100,11 @@ struct Figures {
 // The race finished for both boats, the integrator used the session's buffer, and its
 // rower_sample reader accounts for the stations' samples: received + lost is every
 // sequence number up to the last one it heard, at most the samples emitted, and short
-// of them only by the tail the stations sent after the integrator stopped reading.
+// of them only by the tail the stations sent after the integrator stopped reading. That
+// tail is shutdown timing, not loss: the integrator stops after its run-out, the stations
+// row on until the launcher stops them after the race service's end. The earlier bound,
+// 0.5 s of two seats, held in every run until a CI run at 20 % loss on the loaded 2-core
+// VM (2026-12-21) left 208 samples (1.04 s); the bound is now 2 s (400 samples).
 Figures ExpectFinishedAndAccounted(const SessionRun& run, double jitter_buffer_s) {
   for (const auto& l : run.lines) {
     const bool shown = l.find("counters:") != std::string::npos || l.find("seat 2") != std::string::npos;
@@ -121,7 +125,7 @@ Figures ExpectFinishedAndAccounted(const SessionRun& run, double jitter_buffer_s
   f.late = run.Counter("integrator/duo", "late_dropped");
   EXPECT_GT(f.received, 0);
   EXPECT_LE(f.received + f.lost, f.emitted);
-  EXPECT_GE(f.received + f.lost, f.emitted - 100) << "more than a 0.5 s tail of two seats unaccounted for";
+  EXPECT_GE(f.received + f.lost, f.emitted - 400) << "more than a 2 s tail of two seats unaccounted for";
   EXPECT_EQ(run.Counter("integrator/duo", "duplicates"), 0);
   // Each sample received has one verdict: used, too late, or outside the race; a few
   // may still wait in the inbox when the loop stops (measured: 0-1).
