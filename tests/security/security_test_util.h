@@ -4,12 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "crewsim/msg/rower_sample.h"
 #include "crewsim/race/session_file.h"
 #include "crewsim/security/pki_directory.h"
 #include "crewsim/transport/participant.h"
@@ -146,6 +150,49 @@ inline transport::Qos In(const std::string& topic, const std::string& partition)
   transport::Qos q = transport::Participant::TopicQos(topic);
   q.partition = partition;
   return q;
+}
+
+/// How long a security_peer runs: the handshakes (about 1 s) and samples.
+inline constexpr double kPeerSeconds = 5.0;
+
+/// A DDS Security test per vendor: its own PKI for TwoCrewSession() (made in SetUp, in a
+/// TempDir named `tag`), and for test `test_id` of the file its domain
+/// `first_domain + 2 test_id` (Fast DDS) or the next one (Cyclone DDS).
+class SecuredVendorTest : public ::testing::TestWithParam<transport::Vendor> {
+ protected:
+  SecuredVendorTest(int first_domain, const std::string& tag) : pki_(tag), first_domain_(first_domain) {}
+  void SetUp() override { MakePki(pki_.str()); }
+  int Domain(int test_id) const {
+    return first_domain_ + 2 * test_id + (GetParam() == transport::Vendor::kFastDds ? 0 : 1);
+  }
+  transport::ParticipantConfig Secured(int test_id, const std::string& identity) const {
+    return SecuredConfig(GetParam(), Domain(test_id), pki_.str(), identity);
+  }
+  /// Peer flags for identity `identity` of `pki` (default: this test's PKI; "-": unsecured),
+  /// running for kPeerSeconds.
+  std::string PeerFor(int test_id, const std::string& identity, std::string pki = {}) const {
+    if (pki.empty()) pki = pki_.str();
+    if (pki == "-") pki.clear();
+    return PeerArgs(GetParam(), Domain(test_id), pki, identity) + " --seconds " + std::to_string(kPeerSeconds);
+  }
+  TempDir pki_;
+
+ private:
+  int first_domain_;
+};
+
+/// Takes rower samples from `r` for `timeout`, every 20 ms; returns them all, and the most
+/// writers matched meanwhile in `*max_writers`.
+inline std::vector<msg::RowerSample> Collect(transport::Reader<msg::RowerSample>& r,
+                                             std::chrono::duration<double> timeout, int* max_writers) {
+  std::vector<msg::RowerSample> out;
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    *max_writers = std::max(*max_writers, r.matched_writers());
+    for (auto& s : r.take_all()) out.push_back(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return out;
 }
 
 }  // namespace crewsim::security::testing

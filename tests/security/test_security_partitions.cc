@@ -26,21 +26,12 @@ using transport::Participant;
 using transport::Vendor;
 using namespace std::chrono_literals;
 
-int DomainFor(int test_id, Vendor v) { return 94 + 2 * test_id + (v == Vendor::kFastDds ? 0 : 1); }
-
-constexpr double kPeerSeconds = 5.0;  // the handshakes (about 1 s) and samples
-
-class SecurityPartitions : public ::testing::TestWithParam<Vendor> {
+class SecurityPartitions : public SecuredVendorTest {
  protected:
-  void SetUp() override { MakePki(pki_.str()); }
-  transport::ParticipantConfig Secured(int test_id, const std::string& identity) const {
-    return SecuredConfig(GetParam(), DomainFor(test_id, GetParam()), pki_.str(), identity);
-  }
+  SecurityPartitions() : SecuredVendorTest(94, "partitions") {}
   std::string PeerFor(int test_id, const std::string& identity) const {
-    return PeerArgs(GetParam(), DomainFor(test_id, GetParam()), pki_.str(), identity) + " --seconds " +
-           std::to_string(kPeerSeconds) + " --topic boat_state";
+    return SecuredVendorTest::PeerFor(test_id, identity) + " --topic boat_state";
   }
-  TempDir pki_{"partitions"};
 };
 
 // Writes boat states of `boat` with speed `speed` on `w` for `seconds`, every 20 ms.

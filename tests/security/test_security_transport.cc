@@ -25,38 +25,10 @@ using transport::Participant;
 using transport::Vendor;
 using namespace std::chrono_literals;
 
-int DomainFor(int test_id, Vendor v) { return 100 + 2 * test_id + (v == Vendor::kFastDds ? 0 : 1); }
-
-constexpr double kPeerSeconds = 5.0;  // long enough for the handshakes (about 1 s) and samples
-
-class SecurityTransport : public ::testing::TestWithParam<Vendor> {
+class SecurityTransport : public SecuredVendorTest {
  protected:
-  void SetUp() override { MakePki(pki_.str()); }
-  transport::ParticipantConfig Secured(int test_id, const std::string& identity) const {
-    return SecuredConfig(GetParam(), DomainFor(test_id, GetParam()), pki_.str(), identity);
-  }
-  // Peer flags for identity `identity` of `pki` (default: this test's PKI; "-": unsecured).
-  std::string PeerFor(int test_id, const std::string& identity, std::string pki = {}) const {
-    if (pki.empty()) pki = pki_.str();
-    if (pki == "-") pki.clear();
-    return PeerArgs(GetParam(), DomainFor(test_id, GetParam()), pki, identity) + " --seconds " +
-           std::to_string(kPeerSeconds);
-  }
-  TempDir pki_{"transport"};
+  SecurityTransport() : SecuredVendorTest(100, "transport") {}
 };
-
-// Waits up to `timeout` for samples on `r`; returns them all, with the most writers matched.
-std::vector<msg::RowerSample> Collect(transport::Reader<msg::RowerSample>& r, std::chrono::duration<double> timeout,
-                                      int* max_writers) {
-  std::vector<msg::RowerSample> out;
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    *max_writers = std::max(*max_writers, r.matched_writers());
-    for (auto& s : r.take_all()) out.push_back(s);
-    std::this_thread::sleep_for(20ms);
-  }
-  return out;
-}
 
 TEST_P(SecurityTransport, SecurityEnrolledPairExchangesEncryptedSamples) {
   Participant integrator(Secured(0, "integrator-a"));

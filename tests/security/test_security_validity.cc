@@ -30,11 +30,6 @@ using transport::Participant;
 using transport::Vendor;
 using namespace std::chrono_literals;
 
-int DomainFor(int test_id, Vendor v) { return 90 + 2 * test_id + (v == Vendor::kFastDds ? 0 : 1); }
-
-constexpr double kPeerSeconds = 5.0;  // long enough for the handshakes (about 1 s) and samples
-constexpr std::int64_t kDay_s = 86400;
-
 std::string Read(const std::string& path) {
   std::ifstream in(path);
   std::ostringstream s;
@@ -70,13 +65,9 @@ std::string Outcome(const std::string& line) {
   return "participant and endpoints created: " + line;
 }
 
-class SecurityValidity : public ::testing::TestWithParam<Vendor> {
+class SecurityValidity : public SecuredVendorTest {
  protected:
-  void SetUp() override { MakePki(pki_.str()); }
-  std::string PeerFor(int test_id, const std::string& identity) const {
-    return PeerArgs(GetParam(), DomainFor(test_id, GetParam()), pki_.str(), identity) + " --seconds " +
-           std::to_string(kPeerSeconds);
-  }
+  SecurityValidity() : SecuredVendorTest(90, "validity") {}
   // Identities "expired-w" (a crew-a station's rights) and "expired-r" (crew a's
   // integrator's) enrolled by `enrol` (which makes them expired one way or another), then
   // the enrolled pair (integrator-a here, station-a-1 a peer) and the expired pair
@@ -86,32 +77,25 @@ class SecurityValidity : public ::testing::TestWithParam<Vendor> {
     const Identity w = Renamed("station-a-1", "expired-w"), r = Renamed("integrator-a", "expired-r");
     enrol(w);
     enrol(r);
-    Participant integrator(SecuredConfig(GetParam(), DomainFor(test_id, GetParam()), pki_.str(), "integrator-a"));
+    Participant integrator(Secured(test_id, "integrator-a"));
     auto reader = integrator.create_reader<msg::RowerSample>("rower_sample", In("rower_sample", "crew.a"));
     Peer station(PeerFor(test_id, "station-a-1") + " --partition crew.a --write 100");
     Peer bad_writer(PeerFor(test_id, w.name) + " --partition crew.a --write 5000");
     Peer bad_reader(PeerFor(test_id, r.name) + " --partition crew.a --read --count 100");
-    std::vector<double> forces;
     int max_writers = 0;
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kPeerSeconds);
-    while (std::chrono::steady_clock::now() < end) {
-      max_writers = std::max(max_writers, reader->matched_writers());
-      for (auto& s : reader->take_all()) forces.push_back(s.F_handle[0]);
-      std::this_thread::sleep_for(20ms);
-    }
+    const auto got = Collect(*reader, std::chrono::duration<double>(kPeerSeconds), &max_writers);
     const std::string bw = bad_writer.Result(), br = bad_reader.Result(), ok = station.Result();
     std::cout << "expired writer: " << Outcome(bw) << "expired reader: " << Outcome(br)
               << "the expired writer's whole output (the plugin's reason):\n"
               << bad_writer.Output();
-    ASSERT_FALSE(forces.empty()) << "the enrolled pair must work for the test to mean anything: " << ok;
-    for (double f : forces) ASSERT_EQ(f, 100.0) << "a sample of the expired writer got in";
+    ASSERT_FALSE(got.empty()) << "the enrolled pair must work for the test to mean anything: " << ok;
+    for (const auto& sample : got) ASSERT_EQ(sample.F_handle[0], 100.0) << "a sample of the expired writer got in";
     EXPECT_EQ(max_writers, 1) << "only the enrolled station may match";
     EXPECT_EQ(PeerField(ok, "matched_readers"), 1) << "the station matched the expired reader: " << ok;
     EXPECT_LE(PeerField(bw, "matched_readers"), 0) << "the expired writer matched a reader: " << bw;
     EXPECT_LE(PeerField(br, "matched_writers"), 0) << "the expired reader matched a writer: " << br;
     EXPECT_LE(PeerField(br, "received"), 0) << "the expired reader got samples: " << br;
   }
-  TempDir pki_{"validity"};
 };
 
 // Certificates of an enrolment 30 days ago valid for 10 (ended 20 days ago); the grant
@@ -120,10 +104,10 @@ TEST_P(SecurityValidity, SecurityExpiredCertificateCannotJoin) {
   ExpectExpiredPairIsolated(0, [this](const Identity& id) {
     CertOptions past;
     past.days = 10;
-    past.enrolled_at_s = Now() - 30 * kDay_s;
+    past.enrolled_at_s = Now() - 30 * kSecondsPerDay;
     EnrollIdentity(pki_.str(), id, past);
     ASSERT_LT(NotAfterOf(Read(pki_.str() + "/" + id.name + "/cert.pem")), Now());
-    Regrant(pki_.str(), id, Now() - kDay_s, Now() + kDay_s);
+    Regrant(pki_.str(), id, Now() - kSecondsPerDay, Now() + kSecondsPerDay);
   });
 }
 
@@ -133,13 +117,13 @@ TEST_P(SecurityValidity, SecurityExpiredCertificateCannotJoin) {
 TEST_P(SecurityValidity, SecurityEndedPermissionsCannotJoin) {
   const Identity control = Renamed("station-a-1", "regranted");
   EnrollIdentity(pki_.str(), control);
-  Regrant(pki_.str(), control, Now() - kDay_s, Now() + kDay_s);
+  Regrant(pki_.str(), control, Now() - kSecondsPerDay, Now() + kSecondsPerDay);
   Peer ok(PeerFor(1, control.name) + " --partition crew.a --write 1 --seconds 0.2");
   const std::string res = ok.Result();
   ASSERT_EQ(PeerField(res, "created"), 1) << "a regrant valid now must be accepted: " << res << ok.Output();
   ExpectExpiredPairIsolated(1, [this](const Identity& id) {
     EnrollIdentity(pki_.str(), id);
-    Regrant(pki_.str(), id, Now() - 30 * kDay_s, Now() - 10 * kDay_s);
+    Regrant(pki_.str(), id, Now() - 30 * kSecondsPerDay, Now() - 10 * kSecondsPerDay);
   });
 }
 

@@ -60,7 +60,7 @@ transport::Qos OpponentsBoatStateQos(const race::SessionFile& s, const AppOption
 }
 
 bool ReadPartition::Allows(std::uint32_t boat) const {
-  return boats.empty() || std::find(boats.begin(), boats.end(), boat) != boats.end();
+  return any_boat || std::find(boats.begin(), boats.end(), boat) != boats.end();
 }
 
 std::vector<ReadPartition> ReadPartitions(const race::SessionFile& s, const AppOptions& o, const std::string& topic) {
@@ -69,11 +69,10 @@ std::vector<ReadPartition> ReadPartitions(const race::SessionFile& s, const AppO
     return {ReadPartition{}};
   }
   std::vector<ReadPartition> out;
-  for (const auto& c : s.crews) out.push_back({security::CrewPartition(c.id), {convert::BoatNumber(s, c.id)}});
+  for (const auto& c : s.crews) out.push_back({security::CrewPartition(c.id), {convert::BoatNumber(s, c.id)}, false});
   if (topic == "boat_state") {
-    ReadPartition opp{security::kOpponentsPartition, {}};
+    ReadPartition opp{security::kOpponentsPartition, {}, false};
     for (const auto& op : s.opponents) opp.boats.push_back(convert::BoatNumber(s, op.id));
-    if (opp.boats.empty()) opp.boats.push_back(0);  // none in the session: no boat belongs there
     out.push_back(std::move(opp));
   }
   return out;
@@ -92,8 +91,9 @@ transport::ParticipantConfig MakeParticipantConfig(const race::SessionFile& s, c
   return c;
 }
 
-RaceWatch::RaceWatch(transport::Participant& p, double race_state_hz, double speed)
-    : binding_(race::RaceStateBindingParams{race::RaceStateRebindAfterS(race_state_hz, speed)}) {
+RaceWatch::RaceWatch(transport::Participant& p, double race_state_hz, double speed, OnRace on_race)
+    : binding_(race::RaceStateBindingParams{race::RaceStateRebindAfterS(race_state_hz, speed)}),
+      on_race_(std::move(on_race)) {
   reader_ = p.create_reader_with_origin<msg::RaceState>(
       [this](const msg::RaceState& m, const transport::SampleOrigin& origin) {
         std::lock_guard<std::mutex> lock(mu_);
@@ -101,6 +101,7 @@ RaceWatch::RaceWatch(transport::Participant& p, double race_state_hz, double spe
         auto& r = races_[m.race_id];
         if (m.t_start_ns != 0) r.first = m.t_start_ns;
         r.second = m.phase;
+        if (on_race_) on_race_(m);
       });
 }
 

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -50,10 +51,13 @@ ReaderSet<T> ReadEveryPartition(transport::Participant& p, const race::SessionFi
 // the samples of any other publication are refused and counted.
 class RaceWatch {
  public:
-  /// `race_state_hz` and `speed`: the session's rate and time factor (the rebinding).
-  RaceWatch(transport::Participant& p, double race_state_hz, double speed);
-  RaceWatch(transport::Participant& p, const race::SessionFile& s, const AppOptions& o)
-      : RaceWatch(p, s.rates.race_state_hz, o.speed) {}
+  /// Called with every race state the watch believes, on a DDS thread, under the watch's lock.
+  using OnRace = std::function<void(const msg::RaceState&)>;
+  /// `race_state_hz` and `speed`: the session's rate and time factor (the rebinding);
+  /// `on_race` (may be empty): who else takes the believed race states (the gateway).
+  RaceWatch(transport::Participant& p, double race_state_hz, double speed, OnRace on_race = {});
+  RaceWatch(transport::Participant& p, const race::SessionFile& s, const AppOptions& o, OnRace on_race = {})
+      : RaceWatch(p, s.rates.race_state_hz, o.speed, std::move(on_race)) {}
   /// t_start_ns of race `race` (DDS number), 0 while not announced.
   std::int64_t t_start_ns(std::uint32_t race) const;
   /// Latest phase (msg::kRace*), kRaceIdle if unheard.
@@ -64,6 +68,7 @@ class RaceWatch {
  private:
   mutable std::mutex mu_;
   race::RaceStateBinding binding_;
+  OnRace on_race_;
   std::map<std::uint32_t, std::pair<std::int64_t, std::uint8_t>> races_;
   std::unique_ptr<transport::Reader<msg::RaceState>> reader_;
 };

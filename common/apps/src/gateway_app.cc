@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <iterator>
 #include <map>
-#include <mutex>
 #include <fstream>
 #include <string>
 
@@ -159,23 +158,21 @@ std::uint64_t Push(HttpServer& server, const ConsoleState& state, const StrokeCu
 // a display shows a boat's bound integrator or opponents' writer only, as race control does
 // (display_gate.h). Secured: a reader per crew partition (and the opponents'), each
 // refusing a boat not of its partition (wrong_partition). race_state: of the first
-// publication heard (race_state_binding.h), as the stations take it.
+// publication heard (RaceWatch, race_state_binding.h), as the stations take it.
 struct GatewayReaders {
   std::atomic<std::uint64_t> wrong_partition{0};
-  std::mutex race_mu;
-  race::RaceStateBinding race_binding;
   std::map<std::uint32_t, int> stroke_seat;  // boat -> its stroke seat (the highest)
   // The readers last: destroyed first, so no callback runs on what they point to.
   ReaderSet<msg::BoatState> boats;
   ReaderSet<msg::StrokeMetrics> strokes;
   ReaderSet<msg::RowerSample> samples;
   ReaderSet<msg::SeatLoads> loads;
-  std::unique_ptr<transport::Reader<msg::RaceState>> races;
+  RaceWatch races;
   std::unique_ptr<transport::Reader<msg::Status>> statuses;
 
   GatewayReaders(transport::Participant& p, const race::SessionFile& s, const AppOptions& o, ConsoleState& state,
                  StrokeCurves& curves)
-      : race_binding({race::RaceStateRebindAfterS(s.rates.race_state_hz, o.speed)}) {
+      : races(p, s, o, [&state](const msg::RaceState& r) { state.OnRace(r); }) {
     for (const auto& c : s.crews) stroke_seat[static_cast<std::uint32_t>(c.number)] = static_cast<int>(c.seats.size());
     using Origin = transport::SampleOrigin;
     boats = ReadEveryPartition<msg::BoatState>(p, s, o, "boat_state", &wrong_partition,
@@ -197,15 +194,7 @@ struct GatewayReaders {
     loads = ReadEveryPartition<msg::SeatLoads>(
         p, s, o, "seat_loads", &wrong_partition,
         [&curves](const msg::SeatLoads& m, const Origin&) { curves.OnLoads(m); });
-    races = p.create_reader_with_origin<msg::RaceState>([this, &state](const msg::RaceState& r, const Origin& from) {
-      std::lock_guard<std::mutex> lock(race_mu);
-      if (race_binding.Accept(from.publication.key(), transport::NowNs())) state.OnRace(r);
-    });
     statuses = p.create_reader<msg::Status>([&state](const msg::Status& st) { state.OnStatus(st); });
-  }
-  std::uint64_t race_refused() {
-    std::lock_guard<std::mutex> lock(race_mu);
-    return race_binding.refused();
   }
 };
 
@@ -267,7 +256,7 @@ int GatewayApp::Run() {
     events += Push(server, state, curves, lease_s, curves_due);
   }
   beacon.SetState(msg::kProcStopping);
-  PrintCounters(server, events, state.refused(), readers.wrong_partition.load(), readers.race_refused());
+  PrintCounters(server, events, state.refused(), readers.wrong_partition.load(), readers.races.refused());
   return 0;
 }
 

@@ -120,9 +120,8 @@ void CertOptions::validate() const {
 
 Validity ValidityOf(const CertOptions& o) {
   o.validate();
-  constexpr std::int64_t kDay_s = 86400;
   const std::int64_t at = o.enrolled_at_s != 0 ? o.enrolled_at_s : static_cast<std::int64_t>(std::time(nullptr));
-  return {at - kDay_s, at + kDay_s * o.days};
+  return {at - kSecondsPerDay, at + kSecondsPerDay * o.days};
 }
 
 std::int64_t NotAfterOf(const std::string& certificate_pem) {

@@ -111,8 +111,7 @@ FirstExpiry FirstToExpire(const std::string& dir, const std::vector<std::string>
 
 std::string ExpiryNotice(const std::string& dir, const FirstExpiry& e, std::int64_t now_s, int within_days,
                          bool* expired) {
-  constexpr double kDay_s = 86400.0;
-  const double left_days = static_cast<double>(e.not_after_s - now_s) / kDay_s;
+  const double left_days = static_cast<double>(e.not_after_s - now_s) / static_cast<double>(kSecondsPerDay);
   *expired = left_days < 0.0;
   if (left_days > within_days) return {};
   std::ostringstream m;

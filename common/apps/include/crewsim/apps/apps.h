@@ -86,7 +86,8 @@ transport::Qos OpponentsBoatStateQos(const race::SessionFile& s, const AppOption
 /// carry (empty: any).
 struct ReadPartition {
   std::string partition;
-  std::vector<std::uint32_t> boats;
+  std::vector<std::uint32_t> boats;  ///< the boats that belong there (unless any_boat)
+  bool any_boat = true;              ///< the default partition of an unsecured session: every boat
   bool Allows(std::uint32_t boat) const;
 };
 /// Where `topic` is read in session `s`: secured, a crew topic in every crew's partition

@@ -28,6 +28,9 @@ struct CertOptions {
   void validate() const;
 };
 
+/// Seconds in a day of the validity periods (UTC days; no leap second in POSIX time).
+inline constexpr std::int64_t kSecondsPerDay = 86400;
+
 /// When what `options` makes is valid, s since the Unix epoch (UTC), both ends included.
 struct Validity {
   std::int64_t not_before_s = 0;
