@@ -181,6 +181,8 @@ TEST(GhostBoat, ReadsOneBoatOfASessionRecording) {
   };
   expect_error(0, "holds boats 1, 2: give the ghost's boat_id");
   expect_error(3, "has no boat 3 after the start (it holds 1, 2)");
+  std::ofstream(path, std::ios::app) << "1,9,1,1,-1,3,9,4,1\n";  // no boat's number: refused, not cast
+  expect_error(1, "line 10: boat_id -1 is not a boat's DDS number");
   // boat_id names a boat of a recording, not of a one-boat simulate file.
   const std::string sim_path = TempPath("sim_ghost.csv");
   std::ofstream(sim_path) << "t_s,distance_m,speed_mps\n0,0,0\n1,4,4\n";

@@ -146,6 +146,11 @@ TEST(SessionFile, RejectsBadFilesWithFileKeyAndLine) {
   ExpectRejected("vendor: fastdds", "vendor: opendds", {"line 2", "'opendds'"});
   ExpectRejected("domain: 7", "domain: 300", {"dds.domain", "[0, 232]"});
   ExpectRejected("domain: 7", "domain: seven", {"dds.domain", "must be a number"});
+  // Out of int's range: checked before any cast (the fuzzer's UBSan found the cast first once).
+  ExpectRejected("domain: 7", "domain: 1e300", {"dds.domain", "[0, 232]"});
+  ExpectRejected("domain: 7", "domain: -3e10", {"dds.domain", "[0, 232]"});
+  ExpectRejected("domain: 7", "domain: 7.5", {"dds.domain", "[0, 232]"});
+  ExpectRejected("domain: 7", "domain: .nan", {"dds.domain"});
   ExpectRejected("network: loopback", "network: moon", {"dds.network"});
   ExpectRejected("id: p,", "id: a,", {"line 9", "'a' is defined twice (first at line 4)"});
   ExpectRejected("kind: pace", "kind: rocket", {"line 9", "'rocket'"});
@@ -251,6 +256,8 @@ TEST(SessionFile, RejectsBadErgSeats) {
   ExpectRejected(seat, "{name: X, source: erg, erg: {file: a.txt, profile: p}}", {"erg.file", "a live input"});
   ExpectRejected(seat, "{name: X, source: erg, erg: {input: 'udp:10.1.1.1:9', profile: p}}", {"loopback only"});
   ExpectRejected(seat, "{name: X, source: erg, erg: {input: stdin, inertia: 0.1}}", {"or all of inertia"});
+  ExpectRejected(seat, "{name: X, source: erg, erg: {input: stdin, profile: p, impulses_per_rev: 1e300}}",
+                 {"impulses_per_rev", "whole number in [1, 64]"});
   ExpectRejected(seat, "{name: X, erg: {input: stdin, profile: p}}", {"erg: only for source erg"});
   ExpectRejected("{id: p, kind: pace, split_500m_s: 110}",
                  "{id: m, kind: model, boat: 1x, seats: [{source: erg, erg: {input: stdin, profile: p}}]}",

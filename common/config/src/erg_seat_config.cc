@@ -121,7 +121,8 @@ ErgSeatConfig ReadErgSeat(const YAML::Node& erg, const std::string& where, ErgSe
   if (erg["drag_factor"]) c.drag_factor = Num(erg, "drag_factor", w);
   if (erg["impulses_per_rev"]) {
     const double n = Num(erg, "impulses_per_rev", w);
-    CREWSIM_THROW_UNLESS(n == static_cast<int>(n), w, ".impulses_per_rev: must be a whole number, got ", n);
+    CREWSIM_THROW_UNLESS(util::IsWholeNumberIn(n, 1, 64), w,
+                         ".impulses_per_rev: must be a whole number in [1, 64], got ", n);
     c.impulses_per_rev = static_cast<int>(n);
   }
   const bool all = c.inertia && c.impulses_per_rev && c.sprocket_radius;

@@ -126,7 +126,10 @@ std::vector<GhostSample> LoadGhostCsv(const std::string& path, std::uint32_t boa
                         row[static_cast<std::size_t>(cv)]};
     CREWSIM_THROW_UNLESS(std::isfinite(s.t) && std::isfinite(s.distance) && std::isfinite(s.speed), "ghost file ",
                          path, ", line ", line_no, ": non-finite value");
-    const auto b = recording ? static_cast<std::uint32_t>(row[static_cast<std::size_t>(cb)]) : 0u;
+    const double id = recording ? row[static_cast<std::size_t>(cb)] : 0.0;
+    CREWSIM_THROW_UNLESS(util::IsWholeNumberIn(id, 0, 4294967295.0), "ghost file ", path, ", line ", line_no,
+                         ": boat_id ", id, " is not a boat's DDS number (a whole number >= 0)");
+    const auto b = static_cast<std::uint32_t>(id);
     if (recording && s.t < 0.0) continue;  // the countdown: held at the line
     std::vector<GhostSample>& out = boats[b];
     if (!out.empty() && s.t <= out.back().t) continue;  // rounded duplicate time (e.g. the finish sample)

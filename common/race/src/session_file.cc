@@ -244,7 +244,7 @@ SessionFile ParseSessionText(const std::string& text, const std::string& path) {
     if (d["vendor"]) c.Check(d["vendor"], [&] { s.vendor = ParseDdsVendor(d["vendor"].as<std::string>()); });
     if (d["domain"]) {
       const double dom = c.Num(d, "domain", "dds");
-      if (dom != static_cast<double>(static_cast<int>(dom)) || dom < 0 || dom > 232)
+      if (!util::IsWholeNumberIn(dom, 0, 232))
         c.Fail(d["domain"], StrCat("dds.domain = ", dom, ": must be an integer in [0, 232]"));
       s.domain = static_cast<int>(dom);
     }
@@ -328,7 +328,7 @@ SessionFile ParseSessionText(const std::string& text, const std::string& path) {
       o.ghost_file = c.Path(c.Str(n, "file", ow));
       if (n["boat_id"]) {
         const double b = c.Num(n, "boat_id", ow);
-        if (b != std::floor(b) || b < 1 || b > 1e6) {
+        if (!util::IsWholeNumberIn(b, 1, 1e6)) {
           c.Fail(n["boat_id"], StrCat(ow, ".boat_id: ", b, ": the boat's DDS number in the recording (1, 2, ...)"));
         }
         o.ghost_boat_id = static_cast<int>(b);

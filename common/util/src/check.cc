@@ -42,6 +42,10 @@ void RequireNonNegative(std::string_view object, std::string_view field, double 
   }
 }
 
+bool IsWholeNumberIn(double value, double lo, double hi) {
+  return value >= lo && value <= hi && value == std::floor(value);  // false for NaN
+}
+
 void ThrowCheckFailed(const char* condition, const char* file, int line,
                       const std::string& detail) {
   std::string where = file;

@@ -47,6 +47,11 @@ void RequirePositive(std::string_view object, std::string_view field, double val
 void RequireNonNegative(std::string_view object, std::string_view field, double value,
                         std::string_view unit = "");
 
+/// True when `value` is a whole number in [lo, hi] (so finite). Check this
+/// before casting a parsed double to an integer type: the cast of a value
+/// outside the type's range is undefined behaviour.
+bool IsWholeNumberIn(double value, double lo, double hi);
+
 [[noreturn]] void ThrowCheckFailed(const char* condition, const char* file, int line,
                                    const std::string& detail);
 
