@@ -3,9 +3,6 @@
 # Run()/Stop(); the crewsim subcommands are thin mains around them. The
 # conversions to and from crewsim::msg are crewsim::convert (common/convert).
 file(GLOB apps_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-# The gateway's HTTP server: GNU libmicrohttpd (Debian libmicrohttpd-dev).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd>=0.9.75)
 # The gateway's pages: plain HTML files in www/, compiled in as raw string literals.
 set(apps_www ${CMAKE_CURRENT_SOURCE_DIR}/www)
 foreach(page console rig)
@@ -26,4 +23,4 @@ add_library(crewsim_apps STATIC ${apps_sources})
 add_library(crewsim::apps ALIAS crewsim_apps)
 target_include_directories(crewsim_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(crewsim_apps PUBLIC crewsim::convert crewsim::session crewsim::race crewsim::sim crewsim::transport
-  crewsim::transport_backends crewsim::security PRIVATE crewsim_warnings PkgConfig::MHD)
+  crewsim::transport_backends crewsim::security crewsim::http PRIVATE crewsim_warnings)

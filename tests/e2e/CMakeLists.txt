@@ -9,10 +9,9 @@ foreach(src ${e2e_sources})
   target_compile_definitions(${target} PRIVATE CREWSIM_EXE="$<TARGET_FILE:crewsim>")
   add_dependencies(${target} crewsim)
   # ctest tiers (tests/CMakeLists.txt): whole sessions are e2e; test_apps_unit
-  # drives the apps' internals in-process and spawns single crewsim commands;
-  # test_http_server drives the gateway's HTTP server over loopback sockets.
+  # drives the apps' internals in-process and spawns single crewsim commands.
   set(label e2e)
-  if(name STREQUAL "test_apps_unit" OR name STREQUAL "test_http_server")
+  if(name STREQUAL "test_apps_unit")
     set(label integration)
   endif()
   # The crowd (42 participants, 24 of them rowing at 50 Hz, 3 8+ integrators) needs
@@ -29,8 +28,6 @@ foreach(src ${e2e_sources})
 endforeach()
 # White-box unit tests of the apps' internals (status_beacon.h).
 target_include_directories(e2e_test_apps_unit PRIVATE ${PROJECT_SOURCE_DIR}/common/apps/src)
-# The gateway's HTTP server over real sockets (no DDS).
-target_include_directories(e2e_test_http_server PRIVATE ${PROJECT_SOURCE_DIR}/common/apps/src)
 if(TARGET e2e_test_netns AND TARGET crewsim-dds-tools)
   target_compile_definitions(e2e_test_netns PRIVATE CREWSIM_DDS_TOOLS="$<TARGET_FILE:crewsim-dds-tools>")
   add_dependencies(e2e_test_netns crewsim-dds-tools)

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,6 +33,7 @@
 #include "app_util.h"       // common/apps/src (white-box)
 #include "console_state.h"  // common/apps/src (white-box)
 #include "status_beacon.h"  // common/apps/src (white-box)
+#include "http_client.h"    // tests/support
 
 #ifndef CREWSIM_EXE
 #error "CREWSIM_EXE must name the crewsim executable"
@@ -447,6 +449,39 @@ TEST(AppsCommands, EchoStoppedBySigtermPrintsItsSummary) {
   EXPECT_EQ(rc, 0);
   EXPECT_NE(out.find("exit 0"), std::string::npos) << out;  // stopped as asked: not a failure
   EXPECT_LT(took_s, 15.0);  // not the 30 s --timeout
+}
+
+// --token-on-loopback (behind a reverse proxy on its host every client is loopback): the real
+// gateway process asks loopback clients for the token too. Domain 180; nothing publishes there.
+TEST(AppsCommands, GatewayTokenOnLoopbackAsksLoopbackClientsForTheToken) {
+  const auto path = std::filesystem::temp_directory_path() / ("crewsim_unit_token_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path) << UnitSessionYaml(180);
+  const std::string http = "127.0.0.1:" + std::to_string(test::FreePort());
+  const int port = std::stoi(http.substr(10));
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(CREWSIM_EXE, CREWSIM_EXE, "gateway", "--session", path.c_str(), "--http", http.c_str(), "--token",
+            "tok-12345678", "--token-on-loopback", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  const std::string plain = "GET /state.json HTTP/1.1\r\nHost: x\r\n\r\n";
+  int without = 0;
+  for (int k = 0; k < 150 && without == 0; ++k) {  // until it listens: at most 15 s
+    without = test::Status(test::Exchange(port, plain, 2.0));
+    if (without == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  const int with = test::Status(test::Exchange(port, "GET /state.json?token=tok-12345678 HTTP/1.1\r\n\r\n", 5.0));
+  const int bearer = test::Status(
+      test::Exchange(port, "GET /state.json HTTP/1.1\r\nAuthorization: Bearer tok-12345678\r\n\r\n", 5.0));
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::filesystem::remove(path);
+  EXPECT_EQ(without, 401);
+  EXPECT_EQ(with, 200);
+  EXPECT_EQ(bearer, 200);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
 }
 
 TEST(AppsLaunch, RealtimePriorityGoesToEveryProcess) {

@@ -275,6 +275,8 @@ int RunGatewayCommand(int argc, char** argv) {
   app.add_option("--token", g.token,
                  "what a browser on another machine must give (?token=T once, then a cookie); default: generated "
                  "and printed at start; loopback clients need none")->type_name("TOKEN");
+  app.add_flag("--token-on-loopback", g.token_on_loopback,
+               "loopback clients need the token too (behind a reverse proxy on this host, every client is loopback)");
   c.Integer("--max-connections", &g.max_connections, "connections at once, all clients (default 128)", 1, 10000);
   c.Integer("--max-per-ip", &g.max_per_ip, "connections at once from one address (default 16)", 1, 10000);
   c.Integer("--max-streams", &g.max_streams, "open pages (event streams) at once (default 64)", 1, 10000);

@@ -3,23 +3,28 @@
 #include <arpa/inet.h>
 
 #include <atomic>
-#include <cctype>
 #include <cstdio>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <fstream>
 #include <string>
 
 #include "app_util.h"
 #include "console_page.h"
 #include "console_state.h"
+#include "crewsim/http/gateway_paths.h"
+#include "crewsim/http/http_server.h"
 #include "crewsim/util/check.h"
-#include "http_server.h"
 #include "rig_page.h"
 #include "stroke_curves.h"
 #include "status_beacon.h"
 
 namespace crewsim::apps {
+
+using http::HttpLimits;
+using http::HttpResponse;
+using http::HttpServer;
 
 GatewayApp::GatewayApp(AppOptions o, GatewayOptions g) : o_(std::move(o)), g_(std::move(g)) {}
 
@@ -66,6 +71,7 @@ HttpLimits LimitsOf(const GatewayOptions& g) {
   l.idle_timeout_s = static_cast<unsigned>(g.idle_timeout_s);
   l.header_deadline_s = g.header_deadline_s;
   l.token = g.token.empty() ? NewToken() : g.token;
+  l.token_on_loopback = g.token_on_loopback;
   return l;
 }
 
@@ -85,20 +91,6 @@ std::string LoadChartJs(const std::string& dir) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// "/rig/CREW/SEAT" + suffix ("", ".json", "/events") -> crew, seat; false if not one.
-bool ParseRigPath(const std::string& path, std::string* crew, int* seat, std::string* suffix) {
-  if (path.rfind("/rig/", 0) != 0) return false;
-  const auto slash = path.find('/', 5);
-  if (slash == std::string::npos || slash == 5) return false;
-  *crew = path.substr(5, slash - 5);
-  std::size_t end = slash + 1;
-  while (end < path.size() && end < slash + 3 && std::isdigit(static_cast<unsigned char>(path[end]))) ++end;
-  if (end == slash + 1) return false;
-  *seat = std::stoi(path.substr(slash + 1, end - slash - 1));
-  *suffix = path.substr(end);
-  return *suffix == "" || *suffix == ".json" || *suffix == "/events";
-}
-
 // The routes: the console, its data and plots, Chart.js, the rig displays.
 HttpResponse Route(const std::string& path, const ConsoleState& state, const StrokeCurves& curves,
                    const std::string& chartjs, double lease_s) {
@@ -112,13 +104,11 @@ HttpResponse Route(const std::string& path, const ConsoleState& state, const Str
     if (chartjs.empty()) return {503, "text/plain; charset=utf-8", "libjs-chart.js is not installed here\n", ""};
     return {200, "application/javascript", chartjs, ""};
   }
-  std::string crew, suffix;
-  int seat = 0;
-  if (ParseRigPath(path, &crew, &seat, &suffix)) {
-    const std::string j = state.RigJson(crew, seat, curves, now);
+  if (const std::optional<http::RigPath> rig = http::ParseRigPath(path)) {
+    const std::string j = state.RigJson(rig->crew, rig->seat, curves, now);
     if (j.empty()) return {404, "text/plain; charset=utf-8", "no such crew seat in this session\n", ""};
-    if (suffix == ".json") return {200, "application/json", j, ""};
-    if (suffix == "/events") return {200, "", FirstEvent(j), "rig/" + crew + "/" + std::to_string(seat)};
+    if (rig->suffix == ".json") return {200, "application/json", j, ""};
+    if (rig->suffix == "/events") return {200, "", FirstEvent(j), "rig/" + rig->crew + "/" + std::to_string(rig->seat)};
     return {200, "text/html; charset=utf-8", RigPageHtml(), ""};
   }
   return {404, "text/plain; charset=utf-8",
@@ -144,9 +134,7 @@ std::uint64_t Push(HttpServer& server, const ConsoleState& state, const StrokeCu
     std::string data;
     if (ch == "console") data = state.Json(now, lease_s);
     if (ch == "curves" && curves_due) data = state.CurvesJson(curves);
-    std::string crew, suffix;
-    int seat = 0;
-    if (ParseRigPath("/" + ch, &crew, &seat, &suffix)) data = state.RigJson(crew, seat, curves, now);
+    if (const auto rig = http::ParseRigPath("/" + ch)) data = state.RigJson(rig->crew, rig->seat, curves, now);
     if (data.empty()) continue;
     server.Broadcast(ch, data);
     ++events;
@@ -236,9 +224,9 @@ int GatewayApp::Run() {
   HttpServer server(host, port, [&](const std::string& path) { return Route(path, state, curves, chartjs, lease_s); },
                     limits);
   PrintAddresses(s, host, server.port());
-  if (!LoopbackHost(host)) {
-    std::printf("gateway: from another machine: http://%s:%d/?token=%s\n", host.c_str(), server.port(),
-                limits.token.c_str());
+  if (!LoopbackHost(host) || limits.token_on_loopback) {
+    std::printf("gateway: %s: http://%s:%d/?token=%s\n", limits.token_on_loopback ? "every client" : "from another machine",
+                host.c_str(), server.port(), limits.token.c_str());
   }
   std::fflush(stdout);
   StatusBeacon beacon(p, "gateway", "gateway", [&] {

@@ -199,6 +199,8 @@ struct GatewayOptions {
   double rate_hz = 5.0;                          ///< --rate: snapshots pushed to the pages per second
   /// --token: required from every client not on loopback ("" = one is generated and printed).
   std::string token;
+  /// --token-on-loopback: loopback clients need the token too (a reverse proxy on this host).
+  bool token_on_loopback = false;
   int max_connections = 128;  ///< --max-connections: all clients at once
   int max_per_ip = 16;        ///< --max-per-ip: from one IP address at once
   int max_streams = 64;       ///< --max-streams: event streams (open pages) at once

@@ -4,9 +4,10 @@
 // stay open and receive every Broadcast() on their channel. No TLS: meant for a club's
 // LAN (docs/operations.md, "The coach console").
 //
-// Every bound is an HttpLimits field; a request from a client that is not on loopback
-// must carry the token (HttpLimits::token): `?token=T` (answered with a cookie, so the
-// page's own requests carry it), the cookie `crewsim_token=T` or `Authorization: Bearer T`.
+// Every bound is an HttpLimits field; a request from a client that is not on loopback (or,
+// with HttpLimits::token_on_loopback, from any client) must carry the token
+// (HttpLimits::token): `?token=T` (answered with a cookie, so the page's own requests carry
+// it), the cookie `crewsim_token=T` or `Authorization: Bearer T`.
 #pragma once
 
 #include <sys/socket.h>
@@ -26,7 +27,7 @@
 struct MHD_Daemon;
 struct MHD_Connection;
 
-namespace crewsim::apps {
+namespace crewsim::http {
 
 /// The server's bounds. Defaults: a club's LAN with a coach console and up to 16 rig
 /// displays per client machine; each is a CLI flag of `crewsim gateway`.
@@ -49,6 +50,9 @@ struct HttpLimits {
   std::size_t max_stream_backlog_bytes = std::size_t{1} << 20;
   /// Required from every non-loopback client ("" = such clients are refused).
   std::string token;
+  /// Require the token from loopback clients too: behind a reverse proxy on the same host
+  /// every client arrives from loopback (`crewsim gateway --token-on-loopback`).
+  bool token_on_loopback = false;
 };
 
 struct HttpResponse {
@@ -82,6 +86,8 @@ class HttpServer {
   /// Channels with at least one open stream.
   std::set<std::string> Channels() const;
   int sse_clients() const { return sse_count_.load(); }
+  /// Connections libmicrohttpd holds open now (event streams included).
+  std::size_t connections() const;
   std::uint64_t requests() const { return requests_.load(); }
   /// Requests refused for a missing or wrong token.
   std::uint64_t unauthorized() const { return unauthorized_.load(); }
@@ -116,4 +122,4 @@ class HttpServer {
   std::thread janitor_;
 };
 
-}  // namespace crewsim::apps
+}  // namespace crewsim::http

@@ -3,19 +3,20 @@
 // a response from a content reader that suspends its connection while it has nothing to
 // send and is resumed by Broadcast(); a janitor thread closes connections whose headers
 // are still arriving after header_deadline_s.
-#include "http_server.h"
+#include "crewsim/http/http_server.h"
 
 #include <arpa/inet.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
 #include "crewsim/util/check.h"
 
-namespace crewsim::apps {
+namespace crewsim::http {
 
 struct HttpServer::Stream {
   HttpServer* server = nullptr;
@@ -97,6 +98,8 @@ HttpServer::HttpServer(const std::string& host, int port, Handler handler, HttpL
   CREWSIM_THROW_UNLESS(limits_.max_connections >= 1 && limits_.max_connections_per_ip >= 1 &&
                            limits_.max_event_streams >= 1,
                        "gateway: the connection and stream limits must be at least 1");
+  CREWSIM_THROW_UNLESS(limits_.header_deadline_s > 0.0 && limits_.header_deadline_s <= 3600.0,
+                       "gateway: header deadline ", limits_.header_deadline_s, " s is not in (0, 3600] s");
   CREWSIM_THROW_UNLESS(limits_.connection_memory_bytes >= 4096, "gateway: connection memory ",
                        limits_.connection_memory_bytes, " B is below 4096 B (a browser's request does not fit)");
   sockaddr_in addr{};
@@ -137,8 +140,9 @@ HttpServer::~HttpServer() {
 void HttpServer::Janitor() {
   std::unique_lock<std::mutex> lock(mu_);
   const auto deadline_ns = static_cast<std::int64_t>(limits_.header_deadline_s * 1e9);
+  const auto period = std::chrono::nanoseconds(std::min<std::int64_t>(200'000'000, deadline_ns / 2 + 1));
   while (!stop_.load()) {
-    stop_cv_.wait_for(lock, std::chrono::milliseconds(200));
+    stop_cv_.wait_for(lock, period);
     const std::int64_t now = MonoNs();
     for (ConnInfo* ci : conns_) {
       if (ci->requested || ci->shut || now - ci->opened_ns < deadline_ns) continue;
@@ -189,6 +193,11 @@ std::set<std::string> HttpServer::Channels() const {
   return out;
 }
 
+std::size_t HttpServer::connections() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return conns_.size();
+}
+
 long HttpServer::OnStreamRead(Stream* s, char* buf, std::size_t max) {
   std::lock_guard<std::mutex> lock(mu_);
   if (s->dropped) return MHD_CONTENT_READER_END_OF_STREAM;
@@ -212,7 +221,7 @@ void HttpServer::OnStreamEnd(Stream* s) {
 
 bool HttpServer::Authorized(MHD_Connection* c, std::string* cookie) {
   const auto* info = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
-  if (info != nullptr && IsLoopback(info->client_addr)) return true;
+  if (!limits_.token_on_loopback && info != nullptr && IsLoopback(info->client_addr)) return true;
   if (limits_.token.empty()) return false;
   if (SameSecret(Value(c, MHD_GET_ARGUMENT_KIND, "token"), limits_.token)) {
     *cookie = "crewsim_token=" + limits_.token + "; Path=/; HttpOnly; SameSite=Strict";
@@ -276,4 +285,4 @@ int HttpServer::OpenStream(MHD_Connection* c, const HttpResponse& r) {
   return ok == MHD_YES;
 }
 
-}  // namespace crewsim::apps
+}  // namespace crewsim::http

@@ -1,4 +1,4 @@
-// The gateway's HTTP server (common/apps/src/http_server.h, libmicrohttpd) over real
+// The gateway's HTTP server (common/http/include/crewsim/http/http_server.h, libmicrohttpd) over real
 // loopback sockets: the hostile rows of issue 16 (held and idle connections, huge URLs and
 // headers, headers streamed without end, slowloris, malformed requests), the event streams
 // and the token for clients that are not on loopback (in a network namespace this test
@@ -22,80 +22,18 @@
 #include <thread>
 #include <vector>
 
-#include "http_server.h"
+#include "crewsim/http/http_server.h"
+#include "http_client.h"
 
-namespace crewsim::apps {
+namespace crewsim::http {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// A TCP connection to dst:port from source address `src` (any loopback address 127.x works
-// as a distinct client). -1 if refused.
-int Connect(int port, const char* src = "127.0.0.1", const char* dst = "127.0.0.1") {
-  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  ::inet_pton(AF_INET, src, &a.sin_addr);
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  ::inet_pton(AF_INET, dst, &a.sin_addr);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-void SendAll(int fd, const std::string& s) {
-  std::size_t off = 0;
-  while (off < s.size()) {
-    const ssize_t n = ::send(fd, s.data() + off, s.size() - off, MSG_NOSIGNAL);
-    if (n <= 0) return;  // the server closed it: what it answered is read by the caller
-    off += static_cast<std::size_t>(n);
-  }
-}
-
-// Reads until the peer closes, `stop(reply)` or `timeout_s`. *closed: the peer closed.
-std::string Read(int fd, double timeout_s, bool* closed = nullptr,
-                 const std::function<bool(const std::string&)>& stop = {}) {
-  std::string reply;
-  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-  char buf[8192];
-  if (closed != nullptr) *closed = false;
-  while (Clock::now() < end && !(stop && stop(reply))) {
-    pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, 50) <= 0) continue;
-    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-    if (n <= 0) {
-      if (closed != nullptr) *closed = true;
-      break;
-    }
-    reply.append(buf, static_cast<std::size_t>(n));
-  }
-  return reply;
-}
-
-std::string Exchange(int port, const std::string& request, const char* src = "127.0.0.1",
-                     const char* dst = "127.0.0.1") {
-  const int fd = Connect(port, src, dst);
-  if (fd < 0) return {};
-  SendAll(fd, request);
-  std::string r = Read(fd, 5.0);
-  ::close(fd);
-  return r;
-}
-
-std::string Get(int port, const std::string& path, const char* src = "127.0.0.1", const std::string& extra = {}) {
-  return Exchange(port, "GET " + path + " HTTP/1.1\r\nHost: x\r\n" + extra + "\r\n", src);
-}
-
-int Status(const std::string& reply) {
-  if (reply.rfind("HTTP/1.", 0) != 0 || reply.size() < 12) return 0;
-  return std::atoi(reply.c_str() + 9);
-}
+using test::Connect;
+using test::Exchange;
+using test::Read;
+using test::SendAll;
+using test::Status;
 
 long RssKiB() {
   std::ifstream f("/proc/self/status");
@@ -116,6 +54,10 @@ HttpServer::Handler TestHandler() {
     if (path == "/events") return {200, "", "retry: 1000\n\n", "console"};
     return {404, "text/plain", "not found\n", ""};
   };
+}
+
+std::string Get(int port, const std::string& path, const char* src = "127.0.0.1", const std::string& extra = {}) {
+  return Exchange(port, "GET " + path + " HTTP/1.1\r\nHost: x\r\n" + extra + "\r\n", 5.0, {}, src);
 }
 
 bool Served(int port, const char* src = "127.0.0.1") { return Status(Get(port, "/", src)) == 200; }
@@ -360,11 +302,12 @@ TEST(HttpServer, ClientsOffLoopbackNeedTheToken) {
     l.token = "s3cret-token-1234";
     HttpServer s("0.0.0.0", 0, TestHandler(), l);
     auto get = [&](const std::string& path, const char* src, const std::string& extra = {}) {
-      return Status(Exchange(s.port(), "GET " + path + " HTTP/1.1\r\nHost: x\r\n" + extra + "\r\n", src, "10.77.0.1"));
+      return Status(Exchange(s.port(), "GET " + path + " HTTP/1.1\r\nHost: x\r\n" + extra + "\r\n", 5.0, {}, src,
+                             "10.77.0.1"));
     };
     got.push_back(get("/", "10.77.0.1"));                                          // no token: 401
     got.push_back(get("/?token=wrong-token-12345", "10.77.0.1"));                  // wrong: 401
-    cookie_reply = Exchange(s.port(), "GET /?token=s3cret-token-1234 HTTP/1.1\r\nHost: x\r\n\r\n", "10.77.0.1",
+    cookie_reply = Exchange(s.port(), "GET /?token=s3cret-token-1234 HTTP/1.1\r\nHost: x\r\n\r\n", 5.0, {}, "10.77.0.1",
                             "10.77.0.1");
     got.push_back(Status(cookie_reply));                                           // 200 + cookie
     got.push_back(get("/", "10.77.0.1", "Cookie: crewsim_token=s3cret-token-1234\r\n"));        // 200
@@ -378,6 +321,23 @@ TEST(HttpServer, ClientsOffLoopbackNeedTheToken) {
   EXPECT_EQ(got, want);
   EXPECT_NE(cookie_reply.find("Set-Cookie: crewsim_token=s3cret-token-1234; Path=/; HttpOnly"), std::string::npos)
       << cookie_reply.substr(0, 400);
+}
+
+// Behind a reverse proxy on the same host every client is loopback: --token-on-loopback.
+TEST(HttpServer, TokenOnLoopbackIsRequiredFromLoopbackClientsToo) {
+  HttpLimits l;
+  l.token = "s3cret-token-1234";
+  l.token_on_loopback = true;
+  HttpServer s("127.0.0.1", 0, TestHandler(), l);
+  EXPECT_EQ(Status(Get(s.port(), "/")), 401);
+  EXPECT_EQ(Status(Get(s.port(), "/?token=s3cret-token-1235")), 401);
+  EXPECT_EQ(Status(Get(s.port(), "/?token=s3cret-token-1234")), 200);
+  EXPECT_EQ(Status(Get(s.port(), "/", "127.0.0.1", "Authorization: Bearer s3cret-token-1234\r\n")), 200);
+  EXPECT_EQ(s.unauthorized(), 2u);
+  HttpLimits none = l;
+  none.token.clear();  // no token at all: every client is refused
+  HttpServer closed("127.0.0.1", 0, TestHandler(), none);
+  EXPECT_EQ(Status(Get(closed.port(), "/")), 401);
 }
 
 TEST(HttpServer, LoopbackAddresses) {
@@ -399,4 +359,4 @@ TEST(HttpServer, LoopbackAddresses) {
 }
 
 }  // namespace
-}  // namespace crewsim::apps
+}  // namespace crewsim::http
