@@ -454,7 +454,8 @@ TEST(AppsCommands, EchoStoppedBySigtermPrintsItsSummary) {
 // --token-on-loopback (behind a reverse proxy on its host every client is loopback): the real
 // gateway process asks loopback clients for the token too. Domain 180; nothing publishes there.
 TEST(AppsCommands, GatewayTokenOnLoopbackAsksLoopbackClientsForTheToken) {
-  const auto path = std::filesystem::temp_directory_path() / ("crewsim_unit_token_" + std::to_string(::getpid()) + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("crewsim_unit_token_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << UnitSessionYaml(180);
   const std::string http = "127.0.0.1:" + std::to_string(test::FreePort());
   const int port = std::stoi(http.substr(10));

@@ -84,8 +84,12 @@ TEST_F(NetNs, LanProfileCycloneWriterToBothVendors) {
 // namespaces: both clients listen, the server tells each about the other at once, each
 // connects to the other, Fast DDS 2.9 closes both crossing connections and never connects
 // again (eProsima/Fast-DDS #4051; PR #4277 makes one side of a pair initiate, not in 2.9).
-// No start order avoids it (docs/transport.md, known limits, with the workarounds). The
-// test therefore allows 3 attempts with fresh processes, and prints how many it needed.
+// No start order avoids it (docs/transport.md, known limits, with the workarounds), and
+// neither did a writer's client without a TCP listener (tried: 2 of 8 fresh starts never
+// matched), nor longer timeouts (a start that has not matched in 10 s had not in 40 s).
+// The test therefore allows 6 attempts with fresh processes (3 were not enough: a CI run
+// of 2026-12-21 failed all 3; at 9 in 20 under load, 6 all fail with p = 0.8 %), and
+// prints how many it needed.
 TEST_F(NetNs, DiscoveryServerOverTcp) {
   const std::string d = " --domain " + std::to_string(testing::DomainFor(62)) + " ";
   const std::string server = Ip(1) + ":11811";
@@ -100,7 +104,7 @@ TEST_F(NetNs, DiscoveryServerOverTcp) {
     << "echo \"pub=$rp reader=$rb\"; exit $((rp | rb))";
   int rc = -1;
   int attempt = 0;
-  for (attempt = 1; attempt <= 3 && rc != 0; ++attempt) rc = Sh(s.str());
+  for (attempt = 1; attempt <= 6 && rc != 0; ++attempt) rc = Sh(s.str());
   std::printf("discovery server over TCP: %s after %d attempt(s)\n", rc == 0 ? "delivered" : "FAILED",
               attempt - 1);
   EXPECT_EQ(rc, 0);

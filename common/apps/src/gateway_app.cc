@@ -225,8 +225,8 @@ int GatewayApp::Run() {
                     limits);
   PrintAddresses(s, host, server.port());
   if (!LoopbackHost(host) || limits.token_on_loopback) {
-    std::printf("gateway: %s: http://%s:%d/?token=%s\n", limits.token_on_loopback ? "every client" : "from another machine",
-                host.c_str(), server.port(), limits.token.c_str());
+    const char* who = limits.token_on_loopback ? "every client" : "from another machine";
+    std::printf("gateway: %s: http://%s:%d/?token=%s\n", who, host.c_str(), server.port(), limits.token.c_str());
   }
   std::fflush(stdout);
   StatusBeacon beacon(p, "gateway", "gateway", [&] {
