@@ -8,10 +8,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "transport_test_util.h"
 
@@ -87,9 +89,9 @@ TEST_F(NetNs, LanProfileCycloneWriterToBothVendors) {
 // No start order avoids it (docs/transport.md, known limits, with the workarounds), and
 // neither did a writer's client without a TCP listener (tried: 2 of 8 fresh starts never
 // matched), nor longer timeouts (a start that has not matched in 10 s had not in 40 s).
-// The test therefore allows 6 attempts with fresh processes (3 were not enough: a CI run
-// of 2026-12-21 failed all 3; at 9 in 20 under load, 6 all fail with p = 0.8 %), and
-// prints how many it needed.
+// The test therefore allows 8 attempts with fresh processes, a second apart (3 were not
+// enough: a CI run of 2026-12-21 failed all 3; here 4 of 8 attempts failed in one run of
+// the test, and at 1 in 2, 8 all fail with p = 0.4 %), and prints how many it needed.
 TEST_F(NetNs, DiscoveryServerOverTcp) {
   const std::string d = " --domain " + std::to_string(testing::DomainFor(62)) + " ";
   const std::string server = Ip(1) + ":11811";
@@ -104,7 +106,10 @@ TEST_F(NetNs, DiscoveryServerOverTcp) {
     << "echo \"pub=$rp reader=$rb\"; exit $((rp | rb))";
   int rc = -1;
   int attempt = 0;
-  for (attempt = 1; attempt <= 6 && rc != 0; ++attempt) rc = Sh(s.str());
+  for (attempt = 1; attempt <= 8 && rc != 0; ++attempt) {
+    if (attempt > 1) std::this_thread::sleep_for(std::chrono::seconds(1));
+    rc = Sh(s.str());
+  }
   std::printf("discovery server over TCP: %s after %d attempt(s)\n", rc == 0 ? "delivered" : "FAILED",
               attempt - 1);
   EXPECT_EQ(rc, 0);
