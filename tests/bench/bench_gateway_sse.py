@@ -2,7 +2,7 @@
 """Benchmark: N Server-Sent-Events viewers of `crewsim gateway` at R updates/s during a
 live session (deploy/sessions/local-4x.yaml). Not a ctest: run by hand (docs/benchmarks.md).
 
-  /work/tools/isolated NAME python3 tests/bench/bench_gateway_sse.py [--viewers 50] [--rate 10]
+  scripts/isolated.sh NAME python3 tests/bench/bench_gateway_sse.py [--viewers 50] [--rate 10]
 
 Each viewer is its own loopback address (127.0.1.k: the per-IP limit counts per address);
 most open a rig display's stream (/rig/team/SEAT/events), every fifth the console's

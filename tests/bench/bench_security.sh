@@ -6,7 +6,7 @@
 #     REPEATS times each;
 #  2. a whole session (`crewsim launch`, 2x + pace boat over 60 m, recorder on): the CPU
 #     time of every process together (user + system of launch and its children).
-# Run inside a private network namespace (/work/tools/isolated NAME bash ...) or on a quiet
+# Run inside a private network namespace (scripts/isolated.sh NAME bash ...) or on a quiet
 # host; domains 114..117. Usage: bench_security.sh [BUILD_DIR] [RATE] [SECONDS] [REPEATS]
 set -euo pipefail
 BUILD=${1:-build/release}; RATE=${2:-1000}; SECONDS_=${3:-10}; REPEATS=${4:-3}

@@ -7,7 +7,7 @@
 #
 # Domain 230 by default (clear of the tests, 2..215, and the benchmarks, 220..229; the CLI
 # takes 0..230). Run it inside a private network namespace (docs/benchmarks.md, "Soak"):
-#   /work/tools/isolated NAME bash tests/bench/soak.sh --duration 30
+#   scripts/isolated.sh NAME bash tests/bench/soak.sh --duration 30
 #
 # It writes a session file of its own: deploy/sessions/local-4x.yaml with a race long enough
 # for the wall duration at the speed (the team rows about 4.4 m/s; the race is planned at

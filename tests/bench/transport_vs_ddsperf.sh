@@ -13,7 +13,7 @@
 # at 100 Hz per vendor, domains 224..229) is measured after the ddsperf round trip instead,
 # and set against it: a station sample reaches the display through two DDS hops (station ->
 # integrator -> display), about one round trip of raw DDS; the last hop alone against RTT/2.
-# Run inside a private network namespace (/work/tools/isolated NAME bash ...) or on a quiet
+# Run inside a private network namespace (scripts/isolated.sh NAME bash ...) or on a quiet
 # host; domains 86..91 (ddsperf on 86 and 87, the four pairs on 88..91).
 # Usage: transport_vs_ddsperf.sh [BUILD_DIR] [SECONDS] [SIZE] [transport|session]
 set -euo pipefail
