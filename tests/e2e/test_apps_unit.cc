@@ -457,8 +457,8 @@ TEST(AppsCommands, GatewayTokenOnLoopbackAsksLoopbackClientsForTheToken) {
   const auto path =
       std::filesystem::temp_directory_path() / ("crewsim_unit_token_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << UnitSessionYaml(180);
-  const std::string http = "127.0.0.1:" + std::to_string(test::FreePort());
-  const int port = std::stoi(http.substr(10));
+  const int port = test::FreePort();
+  const std::string http = "127.0.0.1:" + std::to_string(port);
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::execl(CREWSIM_EXE, CREWSIM_EXE, "gateway", "--session", path.c_str(), "--http", http.c_str(), "--token",

@@ -24,7 +24,7 @@ constexpr double kMaxSeat = 64.0;        // well above the 8 of an eight
 // false for NaN (an empty or quoted cell), a fraction or a value out of range, which a cast
 // to an integer would make undefined behaviour (found by fuzz.recording_csv).
 bool WholeCell(double v, double max, std::uint32_t* out) {
-  if (!(v >= 0.0 && v <= max) || v != std::floor(v)) return false;
+  if (!util::IsWholeNumberIn(v, 0.0, max)) return false;
   *out = static_cast<std::uint32_t>(v);
   return true;
 }
